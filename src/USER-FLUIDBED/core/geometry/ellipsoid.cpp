@@ -1,0 +1,156 @@
+// Geometry of ellipsoidal particles; see ellipsoid.h for conventions and sources.
+#include "geometry/ellipsoid.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fluidbed {
+namespace geometry {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+bool close(double x, double y, double rel_tol) { return std::fabs(x - y) <= rel_tol * std::max(x, y); }
+
+Eigen::Quaterniond to_eigen(const Quat &q)
+{
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
+}
+}  // namespace
+
+double volume(const Ellipsoid &e) { return 4.0 / 3.0 * kPi * e.semi[0] * e.semi[1] * e.semi[2]; }
+
+double equivalent_diameter(const Ellipsoid &e) { return 2.0 * std::cbrt(e.semi[0] * e.semi[1] * e.semi[2]); }
+
+double surface_area(const Ellipsoid &e)
+{
+  // Sort so that a >= b >= c.
+  std::array<double, 3> s = e.semi;
+  std::sort(s.begin(), s.end(), [](double x, double y) { return x > y; });
+  const double a = s[0], b = s[1], c = s[2];
+  if (close(a, c, 1e-12)) return 4.0 * kPi * a * a;  // sphere
+  if (close(a, b, 1e-12)) return spheroid::surface_area(a, c);  // oblate: equatorial a, polar c
+  if (close(b, c, 1e-12)) return spheroid::surface_area(b, a);  // prolate: equatorial b, polar a
+  // Legendre (1825): S = 2 pi c^2 + 2 pi a b / sin(phi) [E(phi,k) sin^2(phi) + F(phi,k) cos^2(phi)]
+  // with cos(phi) = c/a and k^2 = a^2 (b^2 - c^2) / (b^2 (a^2 - c^2)).
+  const double phi = std::acos(c / a);
+  const double k = std::sqrt(a * a * (b * b - c * c) / (b * b * (a * a - c * c)));
+  const double sp = std::sin(phi), cp = std::cos(phi);
+  return 2.0 * kPi * c * c +
+      2.0 * kPi * a * b / sp * (std::ellint_2(k, phi) * sp * sp + std::ellint_1(k, phi) * cp * cp);
+}
+
+double sphericity(const Ellipsoid &e)
+{
+  const double dv = equivalent_diameter(e);
+  return kPi * dv * dv / surface_area(e);
+}
+
+double projected_area_body(const Ellipsoid &e, const Vec3 &n)
+{
+  const double a1 = e.semi[0], a2 = e.semi[1], a3 = e.semi[2];
+  const double norm2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+  const double t1 = a2 * a3 * n[0], t2 = a1 * a3 * n[1], t3 = a1 * a2 * n[2];
+  return kPi * std::sqrt((t1 * t1 + t2 * t2 + t3 * t3) / norm2);
+}
+
+double crosswise_sphericity_body(const Ellipsoid &e, const Vec3 &n_body)
+{
+  const double dv = equivalent_diameter(e);
+  return 0.25 * kPi * dv * dv / projected_area_body(e, n_body);
+}
+
+bool is_sphere(const Ellipsoid &e, double rel_tol)
+{
+  return close(e.semi[0], e.semi[1], rel_tol) && close(e.semi[1], e.semi[2], rel_tol);
+}
+
+bool is_spheroid(const Ellipsoid &e, double rel_tol)
+{
+  return close(e.semi[0], e.semi[1], rel_tol) || close(e.semi[1], e.semi[2], rel_tol) ||
+      close(e.semi[0], e.semi[2], rel_tol);
+}
+
+int symmetry_axis_index(const Ellipsoid &e, double rel_tol)
+{
+  if (is_sphere(e, rel_tol)) return 2;
+  if (close(e.semi[0], e.semi[1], rel_tol)) return 2;
+  if (close(e.semi[1], e.semi[2], rel_tol)) return 0;
+  if (close(e.semi[0], e.semi[2], rel_tol)) return 1;
+  return static_cast<int>(std::max_element(e.semi.begin(), e.semi.end()) - e.semi.begin());
+}
+
+double aspect_ratio(const Ellipsoid &e, double rel_tol)
+{
+  if (is_sphere(e, rel_tol)) return 1.0;
+  if (is_spheroid(e, rel_tol)) {
+    const int k = symmetry_axis_index(e, rel_tol);
+    return e.semi[k] / e.semi[(k + 1) % 3];
+  }
+  const auto mm = std::minmax_element(e.semi.begin(), e.semi.end());
+  return *mm.second / *mm.first;
+}
+
+Vec3 body_to_lab(const Quat &q, const Vec3 &v)
+{
+  const Eigen::Vector3d r = to_eigen(q) * Eigen::Vector3d(v[0], v[1], v[2]);
+  return {r.x(), r.y(), r.z()};
+}
+
+Vec3 lab_to_body(const Quat &q, const Vec3 &v)
+{
+  const Eigen::Vector3d r = to_eigen(q).conjugate() * Eigen::Vector3d(v[0], v[1], v[2]);
+  return {r.x(), r.y(), r.z()};
+}
+
+double orientation_angle(const Ellipsoid &e, const Quat &q, const Vec3 &dir)
+{
+  Vec3 axis_body{0.0, 0.0, 0.0};
+  axis_body[symmetry_axis_index(e)] = 1.0;
+  const Vec3 axis = body_to_lab(q, axis_body);
+  const double nd = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+  double c = std::fabs(axis[0] * dir[0] + axis[1] * dir[1] + axis[2] * dir[2]) / nd;
+  c = std::min(1.0, c);
+  return std::acos(c);
+}
+
+namespace spheroid {
+
+double surface_area(double r, double a)
+{
+  const double gamma = a / r;
+  if (std::fabs(gamma - 1.0) < 1e-12) return 4.0 * kPi * r * r;
+  double corr;
+  if (gamma < 1.0) {  // oblate
+    const double ecc = std::sqrt(1.0 - gamma * gamma);
+    corr = 0.5 * (1.0 + (1.0 - ecc * ecc) / ecc * std::atanh(ecc));
+  } else {  // prolate
+    const double ecc = std::sqrt(1.0 - 1.0 / (gamma * gamma));
+    corr = 0.5 * (1.0 + gamma / ecc * std::asin(ecc));
+  }
+  return 4.0 * kPi * r * r * corr;
+}
+
+double sphericity(double gamma)
+{
+  // d_v = 2 r gamma^(1/3); Phi = pi d_v^2 / S = gamma^(2/3) / S_corr.
+  return 4.0 * kPi * std::cbrt(gamma * gamma) / surface_area(1.0, gamma);
+}
+
+double projected_area(double r, double a, double theta)
+{
+  const double c = std::cos(theta), s = std::sin(theta);
+  return kPi * r * std::sqrt(r * r * c * c + a * a * s * s);
+}
+
+double crosswise_sphericity(double gamma, double theta)
+{
+  const double c = std::cos(theta), s = std::sin(theta);
+  return std::cbrt(gamma * gamma) / std::sqrt(c * c + gamma * gamma * s * s);
+}
+
+}  // namespace spheroid
+}  // namespace geometry
+}  // namespace fluidbed

@@ -1,0 +1,34 @@
+# USER-FLUIDBED test suite: run with ./fluidbed test (ctest underneath).
+find_package(GTest REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# ---- unit tests of the plain C++ core
+file(GLOB FLUIDBED_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+add_executable(fluidbed_unit_tests ${FLUIDBED_UNIT_TESTS})
+target_link_libraries(fluidbed_unit_tests PRIVATE fluidbed_core GTest::gtest GTest::gtest_main)
+target_compile_options(fluidbed_unit_tests PRIVATE ${FLUIDBED_WARNINGS})
+include(GoogleTest)
+gtest_discover_tests(fluidbed_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
+
+# ---- LAMMPS-deck integration tests: each tests/decks/<name>/check.py runs its deck(s) and checks
+#      the outputs numerically; NP lists the MPI rank counts to run it with.
+set(FLUIDBED_MPIEXEC ${CMAKE_SOURCE_DIR}/tools/build/mpirun.sh)
+function(fluidbed_deck_test name)
+  cmake_parse_arguments(D "" "" "NP" ${ARGN})
+  if(NOT D_NP)
+    set(D_NP 1)
+  endif()
+  foreach(np ${D_NP})
+    add_test(NAME deck.${name}.np${np}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/decks/${name}/check.py
+                     --lmp $<TARGET_FILE:lmp> --np ${np} --mpirun ${FLUIDBED_MPIEXEC}
+                     --workdir ${CMAKE_CURRENT_BINARY_DIR}/decks/${name}.np${np})
+    set_tests_properties(deck.${name}.np${np} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/lib;FLUIDBED_TOOL=$<TARGET_FILE:fluidbed-tool>"
+      PROCESSORS ${np} TIMEOUT 600 LABELS deck)
+  endforeach()
+endfunction()
+
+fluidbed_deck_test(smoke NP 1)
+fluidbed_deck_test(compute_shape NP 1 2)
+fluidbed_deck_test(errors NP 1)
