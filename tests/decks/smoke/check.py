@@ -1,0 +1,42 @@
+#!/usr/bin/env python3
+"""Smoke test: every style registered by src/USER-FLUIDBED (the *Style(...) macros in its headers)
+is listed by `lmp -h`, with the package in "Installed packages", and is instantiated by in.smoke,
+which must run to completion."""
+import glob
+import os
+import re
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
+from fluidbed_testlib import Checks, deck_args, read_thermo, run_lmp  # noqa: E402
+
+here = os.path.dirname(os.path.abspath(__file__))
+pkg = os.path.join(here, "..", "..", "..", "src", "USER-FLUIDBED")
+args = deck_args(__doc__)
+checks = Checks("smoke")
+
+styles = []
+for h in sorted(glob.glob(os.path.join(pkg, "*.h"))):
+    for kind, name in re.findall(r"^(\w+)Style\(([^,]+),", open(h).read(), re.M):
+        styles.append((kind.lower(), name.strip()))
+checks.true(len(styles) > 0, "the package registers at least one style")
+
+help_text = subprocess.run([args.lmp, "-h"], stdout=subprocess.PIPE, universal_newlines=True).stdout
+pk = re.search(r"Installed packages:\s*\n\s*\n(.*?)\n\s*\n", help_text, re.S)
+checks.true(pk is not None and "USER-FLUIDBED" in pk.group(1).split(), "lmp -h lists USER-FLUIDBED as installed")
+
+deck = open(os.path.join(here, "in.smoke")).read()
+for kind, name in styles:
+    # lmp -h prints each style class in its own section ("* Compute styles:", ...)
+    sec = re.search(r"\* %s styles:\s*\n(.*?)(\n\* |\Z)" % kind.capitalize(), help_text, re.S | re.I)
+    checks.true(sec is not None and name in sec.group(1).split(), "lmp -h lists %s style %s" % (kind, name))
+    used = re.search(r"^\s*%s\s+\S+(\s+\S+)?\s+%s(\s|$)" % ({"pair": "pair_style"}.get(kind, kind), re.escape(name)),
+                     deck, re.M)
+    checks.true(used is not None, "in.smoke instantiates %s %s" % (kind, name))
+
+run = run_lmp(args, deck, "in.smoke")
+thermo = read_thermo(run.log)
+checks.true(len(thermo) == 1 and thermo[0]["Step"][-1] == 20, "in.smoke ran 20 steps")
+checks.true(all(0.0 <= t <= 90.0 for t in thermo[0]["c_theta"]), "mean orientation angle within [0, 90] deg")
+sys.exit(checks.report())

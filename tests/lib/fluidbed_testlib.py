@@ -1,0 +1,147 @@
+"""Helpers for USER-FLUIDBED deck tests: run lmp (serial or MPI), parse dumps and thermo output,
+and collect numeric checks. Standard library only, so that tests run on a bare Debian python3.
+
+A check script ends with ``sys.exit(checks.report())``; report() prints each failure and a closing
+line "N passed, M failed" and returns the exit code (0 only if at least one check ran and none failed).
+"""
+import argparse
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+
+def deck_args(description):
+    p = argparse.ArgumentParser(description=description)
+    p.add_argument("--lmp", required=True, help="path of the lmp executable")
+    p.add_argument("--np", type=int, default=1, help="MPI ranks")
+    p.add_argument("--mpirun", default=None, help="mpirun wrapper: WRAPPER N cmd...")
+    p.add_argument("--workdir", required=True, help="scratch directory for logs and dumps")
+    args = p.parse_args()
+    args.lmp = os.path.abspath(args.lmp)
+    if args.mpirun:
+        args.mpirun = os.path.abspath(args.mpirun)
+    args.workdir = os.path.abspath(args.workdir)
+    os.makedirs(args.workdir, exist_ok=True)
+    return args
+
+
+class LammpsRun:
+    def __init__(self, returncode, output, log):
+        self.returncode = returncode
+        self.output = output
+        self.log = log
+
+    def errors(self):
+        return [l.strip() for l in self.output.splitlines() if l.startswith("ERROR")]
+
+
+def run_lmp(args, deck_text, name="in.deck", variables=None, np=None, expect_ok=True, timeout=900):
+    """Write deck_text to workdir/name and run it. Returns a LammpsRun."""
+    np = args.np if np is None else np
+    deck = os.path.join(args.workdir, name)
+    with open(deck, "w") as f:
+        f.write(deck_text)
+    logname = name.replace("in.", "log.", 1) if name.startswith("in.") else name + ".log"
+    # line-buffered stdout: LAMMPS' error->one() aborts MPI without flushing the screen buffer
+    cmd = (["stdbuf", "-oL"] if shutil.which("stdbuf") else []) + [args.lmp, "-in", name, "-log", logname]
+    for k, v in (variables or {}).items():
+        cmd += ["-var", k, str(v)]
+    if np > 1:
+        if not args.mpirun:
+            raise SystemExit("--mpirun is needed for --np > 1")
+        cmd = [args.mpirun, str(np)] + cmd
+    p = subprocess.run(cmd, cwd=args.workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True, timeout=timeout)
+    logpath = os.path.join(args.workdir, logname)
+    log = open(logpath).read() if os.path.exists(logpath) else ""
+    run = LammpsRun(p.returncode, p.stdout, log)
+    if expect_ok and p.returncode != 0:
+        sys.stderr.write("lmp failed (rc=%d): %s\n%s\n" % (p.returncode, " ".join(cmd), p.stdout[-4000:]))
+        raise SystemExit(1)
+    return run
+
+
+def read_dump(path):
+    """Parse a LAMMPS text dump (dump custom / atom). Returns a list of snapshots, each a dict with
+    'timestep', 'columns' and 'atoms' (a dict id -> dict column -> float), atoms sorted by id."""
+    snaps = []
+    with open(path) as f:
+        lines = f.read().splitlines()
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("ITEM: TIMESTEP"):
+            step = int(lines[i + 1])
+            natoms = int(lines[i + 3])
+            j = i + 4
+            while not lines[j].startswith("ITEM: ATOMS"):
+                j += 1
+            cols = lines[j].split()[2:]
+            atoms = {}
+            for line in lines[j + 1:j + 1 + natoms]:
+                vals = line.split()
+                rec = {c: float(v) for c, v in zip(cols, vals)}
+                atoms[int(rec["id"])] = rec
+            snaps.append({"timestep": step, "columns": cols, "atoms": dict(sorted(atoms.items()))})
+            i = j + 1 + natoms
+        else:
+            i += 1
+    return snaps
+
+
+def read_thermo(log_text):
+    """Return a list of runs; each a dict column -> list of floats (LAMMPS thermo blocks)."""
+    runs = []
+    lines = log_text.splitlines()
+    i = 0
+    while i < len(lines):
+        if re.match(r"^\s*Step\s", lines[i]):
+            cols = lines[i].split()
+            data = {c: [] for c in cols}
+            i += 1
+            while i < len(lines):
+                vals = lines[i].split()
+                if len(vals) != len(cols):
+                    break
+                try:
+                    nums = [float(v) for v in vals]
+                except ValueError:
+                    break
+                for c, v in zip(cols, nums):
+                    data[c].append(v)
+                i += 1
+            runs.append(data)
+        else:
+            i += 1
+    return runs
+
+
+class Checks:
+    def __init__(self, name):
+        self.name = name
+        self.passed = 0
+        self.failures = []
+
+    def true(self, cond, what):
+        if cond:
+            self.passed += 1
+        else:
+            self.failures.append(what)
+        return cond
+
+    def close(self, got, want, what, rtol=1e-9, atol=0.0):
+        ok = (isinstance(got, float) or isinstance(got, int)) and math.isfinite(got) and \
+            abs(got - want) <= atol + rtol * abs(want)
+        return self.true(ok, "%s: got %r, want %r (rtol %g, atol %g)" % (what, got, want, rtol, atol))
+
+    def report(self):
+        for f in self.failures:
+            print("FAIL [%s] %s" % (self.name, f))
+        total = self.passed + len(self.failures)
+        print("%s: %d passed, %d failed" % (self.name, self.passed, len(self.failures)))
+        if total == 0:
+            print("%s: no checks ran" % self.name)
+            return 1
+        return 0 if not self.failures else 1
