@@ -13,7 +13,7 @@ mkdir -p "$out"
 cd "$out"
 echo "[layer-inversion] stage 1: packed, well-mixed bed of Jean & Fan mixture I (np=$np, nlarge=${NLARGE:-50})"
 "$mpirun" "$np" stdbuf -oL "$lmp" -in "$here/in.bed-preparation" -log "$out/log.bed-preparation" \
-  -var outdir "$out" -var nlarge "${NLARGE:-50}" -var nsettle "${NSETTLE:-60000}" > "$out/screen.bed-preparation" 2>&1 || {
+  -var outdir "$out" -var potdir "$repo/potentials" -var nlarge "${NLARGE:-50}" -var nsettle "${NSETTLE:-60000}" > "$out/screen.bed-preparation" 2>&1 || {
   tail -20 "$out/screen.bed-preparation" >&2; echo "[layer-inversion] lmp failed; see $out/screen.bed-preparation" >&2; exit 1; }
 grep '^BED ' "$out/log.bed-preparation" | tail -n1
 last=$(ls -v "$out"/dump.bed.* | tail -n1)

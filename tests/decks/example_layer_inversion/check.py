@@ -21,7 +21,8 @@ args = deck_args(__doc__)
 checks = Checks("example_layer_inversion.np%d" % args.np)
 deck = open(os.path.join(repo, "examples", "layer-inversion", "in.bed-preparation")).read()
 out = os.path.join(args.workdir, "output")
-run = run_lmp(args, deck, "in.bed-preparation", variables={"nlarge": 12, "nsettle": 6000, "outdir": out})
+run = run_lmp(args, deck, "in.bed-preparation", variables={"nlarge": 12, "nsettle": 6000, "outdir": out,
+                                                                 "potdir": os.path.join(repo, "potentials")})
 
 dS, dL, W = 193e-6, 778e-6, 0.010
 bed = [l.split() for l in run.log.splitlines() if l.startswith("BED ")][-1]
