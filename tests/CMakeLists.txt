@@ -33,3 +33,6 @@ fluidbed_deck_test(smoke NP 1)
 fluidbed_deck_test(compute_shape NP 1 2)
 fluidbed_deck_test(errors NP 1)
 fluidbed_deck_test(example_layer_inversion NP 1 2)
+
+# ---- documentation completeness (one LAMMPS-style page per command, README style table)
+add_test(NAME docs.pages COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py)

@@ -1,6 +1,6 @@
 // Geometry of ellipsoidal particles (spheroids and spheres as special cases).
 //
-// Conventions (fixed once for the whole package, see doc/fluidbed_conventions.rst):
+// Conventions (fixed once for the whole package, see doc/Package_USER-FLUIDBED.rst, "Conventions"):
 //  * An ellipsoid is given by its three semi-axes (a1, a2, a3) along its body axes, as in LAMMPS'
 //    atom_style ellipsoid ("shape" = 2*semi-axes in the data file / set command).
 //  * A spheroid has two equal semi-axes: the equatorial radius r and the polar radius a along the
