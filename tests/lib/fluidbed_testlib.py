@@ -38,6 +38,14 @@ class LammpsRun:
         return [l.strip() for l in self.output.splitlines() if l.startswith("ERROR")]
 
 
+def lmp_env():
+    """Environment for running lmp. Sanitizer builds: stdbuf preloads a library before the ASan
+    runtime, and Open MPI has one-off allocations it never frees; neither is a package defect."""
+    env = dict(os.environ)
+    env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "verify_asan_link_order=0:detect_leaks=0")
+    return env
+
+
 def run_lmp(args, deck_text, name="in.deck", variables=None, np=None, expect_ok=True, timeout=900):
     """Write deck_text to workdir/name and run it. Returns a LammpsRun."""
     np = args.np if np is None else np
@@ -53,7 +61,7 @@ def run_lmp(args, deck_text, name="in.deck", variables=None, np=None, expect_ok=
         if not args.mpirun:
             raise SystemExit("--mpirun is needed for --np > 1")
         cmd = [args.mpirun, str(np)] + cmd
-    p = subprocess.run(cmd, cwd=args.workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+    p = subprocess.run(cmd, cwd=args.workdir, env=lmp_env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        universal_newlines=True, timeout=timeout)
     logpath = os.path.join(args.workdir, logname)
     log = open(logpath).read() if os.path.exists(logpath) else ""

@@ -9,7 +9,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
-from fluidbed_testlib import Checks, deck_args, read_thermo, run_lmp  # noqa: E402
+from fluidbed_testlib import Checks, deck_args, lmp_env, read_thermo, run_lmp  # noqa: E402
 
 here = os.path.dirname(os.path.abspath(__file__))
 pkg = os.path.join(here, "..", "..", "..", "src", "USER-FLUIDBED")
@@ -22,7 +22,7 @@ for h in sorted(glob.glob(os.path.join(pkg, "*.h"))):
         styles.append((kind.lower(), name.strip()))
 checks.true(len(styles) > 0, "the package registers at least one style")
 
-help_text = subprocess.run([args.lmp, "-h"], stdout=subprocess.PIPE, universal_newlines=True).stdout
+help_text = subprocess.run([args.lmp, "-h"], stdout=subprocess.PIPE, universal_newlines=True, env=lmp_env()).stdout
 pk = re.search(r"Installed packages:\s*\n\s*\n(.*?)\n\s*\n", help_text, re.S)
 checks.true(pk is not None and "USER-FLUIDBED" in pk.group(1).split(), "lmp -h lists USER-FLUIDBED as installed")
 
