@@ -36,3 +36,7 @@ fluidbed_deck_test(example_layer_inversion NP 1 2)
 
 # ---- documentation completeness (one LAMMPS-style page per command, README style table)
 add_test(NAME docs.pages COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py)
+
+# ---- command-line tools
+add_test(NAME tools.fluidbed-tool
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_fluidbed_tool.py $<TARGET_FILE:fluidbed-tool>)
