@@ -38,8 +38,6 @@ if(FLUIDBED_SANITIZE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
 set(FLUIDBED_WARNINGS -Wall -Wextra)
 if(FLUIDBED_WERROR)

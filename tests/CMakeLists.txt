@@ -40,3 +40,10 @@ add_test(NAME docs.pages COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DI
 # ---- command-line tools
 add_test(NAME tools.fluidbed-tool
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_fluidbed_tool.py $<TARGET_FILE:fluidbed-tool>)
+
+# ---- the build itself: a missing LAMMPS source is reported clearly, not as a wall of CMake output
+add_test(NAME build.missing-lammps-source
+         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/missing-lammps
+                 -DFLUIDBED_LAMMPS_DIR=${CMAKE_CURRENT_BINARY_DIR}/no-such-dir)
+set_tests_properties(build.missing-lammps-source PROPERTIES
+  WILL_FAIL FALSE PASS_REGULAR_EXPRESSION "LAMMPS source not found in .*no-such-dir.*Run tools/build/bootstrap.sh")
