@@ -47,3 +47,6 @@ add_test(NAME build.missing-lammps-source
                  -DFLUIDBED_LAMMPS_DIR=${CMAKE_CURRENT_BINARY_DIR}/no-such-dir)
 set_tests_properties(build.missing-lammps-source PROPERTIES
   WILL_FAIL FALSE PASS_REGULAR_EXPRESSION "LAMMPS source not found in .*no-such-dir.*Run tools/build/bootstrap.sh")
+
+# ---- LAMMPS' YAML force-style harness (pair and fix styles)
+add_subdirectory(force-styles)
