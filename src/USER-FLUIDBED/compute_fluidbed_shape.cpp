@@ -18,6 +18,7 @@
 #include "atom_vec_ellipsoid.h"
 #include "error.h"
 #include "memory.h"
+#include "math_const.h"
 #include "update.h"
 
 #include "geometry/ellipsoid.h"
@@ -26,6 +27,7 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
+using MathConst::MY_PI;
 namespace geo = fluidbed::geometry;
 
 static constexpr double RAD2DEG = 57.295779513082320876798;
@@ -108,14 +110,16 @@ void ComputeFluidbedShape::compute_peratom()
       continue;  // point particle: all columns 0
     }
 
+    const geo::ShapeInvariants &inv = cache.get(e);
     const geo::Vec3 n_body = geo::lab_to_body(q, dir);
-    out[COL_DV] = geo::equivalent_diameter(e);
-    out[COL_AR] = geo::aspect_ratio(e);
-    out[COL_SPHERICITY] = geo::sphericity(e);
-    out[COL_THETA] = geo::is_sphere(e) ? 0.0 : geo::orientation_angle(e, q, dir) * RAD2DEG;
-    out[COL_PHIPERP] = geo::crosswise_sphericity_body(e, n_body);
-    out[COL_APERP] = geo::projected_area_body(e, n_body);
-    out[COL_VOLUME] = geo::volume(e);
+    const double aperp = geo::projected_area_body(e, n_body);
+    out[COL_DV] = inv.equivalent_diameter;
+    out[COL_AR] = inv.aspect_ratio;
+    out[COL_SPHERICITY] = inv.sphericity;
+    out[COL_THETA] = inv.sphere ? 0.0 : geo::angle_to_body_axis(n_body, inv.symmetry_axis) * RAD2DEG;
+    out[COL_PHIPERP] = 0.25 * MY_PI * inv.equivalent_diameter * inv.equivalent_diameter / aperp;
+    out[COL_APERP] = aperp;
+    out[COL_VOLUME] = inv.volume;
   }
 }
 

@@ -14,6 +14,8 @@ ComputeStyle(fluidbed/shape,ComputeFluidbedShape);
 
 #include "compute.h"
 
+#include "geometry/ellipsoid.h"
+
 namespace LAMMPS_NS {
 
 class ComputeFluidbedShape : public Compute {
@@ -30,6 +32,7 @@ class ComputeFluidbedShape : public Compute {
   int nmax;
   double axis[3];  // unit lab direction that theta and the projected area refer to
   class AtomVecEllipsoid *avec_ellipsoid;
+  fluidbed::geometry::ShapeInvariantsCache cache;  // per distinct shape: d_v, AR, sphericity, V
 };
 
 }    // namespace LAMMPS_NS

@@ -167,3 +167,37 @@ TEST(EllipsoidGeometry, QuaternionRotationAndOrientationAngle)
   geo::Ellipsoid oblate{{1, 0.3, 1}};  // symmetry axis = body y, unchanged by a rotation about y
   EXPECT_NEAR(geo::orientation_angle(oblate, q, {0, 1, 0}), 0.0, 1e-7);
 }
+
+TEST(EllipsoidGeometry, ShapeInvariantsAndCache)
+{
+  geo::Ellipsoid pro{{1.0, 1.0, 3.5}}, obl{{1.0, 0.25, 1.0}}, sph{{0.5, 0.5, 0.5}};
+  const geo::ShapeInvariants p = geo::shape_invariants(pro);
+  EXPECT_NEAR(p.sphericity, 0.8119, 6e-5);  // physics.md table, AR 3.5
+  EXPECT_NEAR(p.aspect_ratio, 3.5, 1e-14);
+  EXPECT_NEAR(p.equivalent_diameter, 2.0 * std::cbrt(3.5), 1e-14);
+  EXPECT_EQ(p.symmetry_axis, 2);
+  EXPECT_FALSE(p.sphere);
+  EXPECT_TRUE(geo::shape_invariants(sph).sphere);
+
+  geo::ShapeInvariantsCache cache;
+  EXPECT_NEAR(cache.get(obl).aspect_ratio, 0.25, 1e-14);
+  EXPECT_NEAR(cache.get(pro).aspect_ratio, 3.5, 1e-14);
+  EXPECT_NEAR(cache.get(obl).sphericity, 0.7004, 6e-5);
+  EXPECT_EQ(cache.size(), 2);
+  // more distinct shapes than the capacity: entries are recycled, values stay right
+  for (int i = 0; i < 3 * geo::ShapeInvariantsCache::kCapacity; i++) {
+    const double g = 1.0 + 0.1 * i;
+    geo::Ellipsoid e{{1.0, 1.0, g}};
+    EXPECT_NEAR(cache.get(e).aspect_ratio, g, 1e-12);
+    EXPECT_NEAR(cache.get(e).sphericity, geo::spheroid::sphericity(g), 1e-12);
+  }
+  EXPECT_EQ(cache.size(), geo::ShapeInvariantsCache::kCapacity);
+  EXPECT_NEAR(cache.get(pro).sphericity, 0.8119, 6e-5);
+
+  // angle_to_body_axis is the orientation angle seen from the body frame
+  const double phi = 0.4;
+  const geo::Quat q{std::cos(phi / 2), std::sin(phi / 2), 0.0, 0.0};  // about x
+  const geo::Vec3 nb = geo::lab_to_body(q, {0, 0, 1});
+  EXPECT_NEAR(geo::angle_to_body_axis(nb, 2), geo::orientation_angle(pro, q, {0, 0, 1}), 1e-12);
+  EXPECT_NEAR(geo::angle_to_body_axis(nb, 2), phi, 1e-12);
+}

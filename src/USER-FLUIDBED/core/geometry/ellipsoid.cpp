@@ -93,6 +93,37 @@ double aspect_ratio(const Ellipsoid &e, double rel_tol)
   return *mm.second / *mm.first;
 }
 
+ShapeInvariants shape_invariants(const Ellipsoid &e)
+{
+  ShapeInvariants s;
+  s.equivalent_diameter = equivalent_diameter(e);
+  s.aspect_ratio = aspect_ratio(e);
+  s.sphericity = sphericity(e);
+  s.volume = volume(e);
+  s.symmetry_axis = symmetry_axis_index(e);
+  s.sphere = is_sphere(e);
+  return s;
+}
+
+const ShapeInvariants &ShapeInvariantsCache::get(const Ellipsoid &e)
+{
+  if (last_ >= 0 && keys_[last_] == e.semi) return values_[last_];
+  for (int i = 0; i < n_; i++)
+    if (keys_[i] == e.semi) return values_[last_ = i];
+  const int slot = next_;
+  next_ = (next_ + 1) % kCapacity;
+  if (n_ < kCapacity) n_++;
+  keys_[slot] = e.semi;
+  values_[slot] = shape_invariants(e);
+  return values_[last_ = slot];
+}
+
+double angle_to_body_axis(const Vec3 &n_body, int axis)
+{
+  const double nn = std::sqrt(n_body[0] * n_body[0] + n_body[1] * n_body[1] + n_body[2] * n_body[2]);
+  return std::acos(std::min(1.0, std::fabs(n_body[axis]) / nn));
+}
+
 Vec3 body_to_lab(const Quat &q, const Vec3 &v)
 {
   const Eigen::Vector3d r = to_eigen(q) * Eigen::Vector3d(v[0], v[1], v[2]);

@@ -50,6 +50,34 @@ int symmetry_axis_index(const Ellipsoid &e, double rel_tol = 1e-10);
 // ellipsoid: longest / shortest semi-axis.
 double aspect_ratio(const Ellipsoid &e, double rel_tol = 1e-10);
 
+// The orientation-independent descriptors of a shape, computed once per distinct shape.
+struct ShapeInvariants {
+  double equivalent_diameter = 0.0;
+  double aspect_ratio = 1.0;
+  double sphericity = 1.0;
+  double volume = 0.0;
+  int symmetry_axis = 2;
+  bool sphere = true;
+};
+ShapeInvariants shape_invariants(const Ellipsoid &e);
+
+// A small most-recently-used cache of shape invariants keyed on the exact semi-axes: a bed holds few
+// distinct shapes, so per-particle work reduces to the orientation-dependent part.
+class ShapeInvariantsCache {
+ public:
+  const ShapeInvariants &get(const Ellipsoid &e);
+  int size() const { return n_; }
+  static constexpr int kCapacity = 16;
+
+ private:
+  Vec3 keys_[kCapacity];
+  ShapeInvariants values_[kCapacity];
+  int n_ = 0, next_ = 0, last_ = -1;
+};
+
+// Angle in [0, pi/2] between body axis `axis` (0, 1, 2) and a unit direction given in the body frame.
+double angle_to_body_axis(const Vec3 &n_body, int axis);
+
 // Rotate a body-frame vector into the lab frame with the unit quaternion q, and back.
 Vec3 body_to_lab(const Quat &q, const Vec3 &v_body);
 Vec3 lab_to_body(const Quat &q, const Vec3 &v_lab);
