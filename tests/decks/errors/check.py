@@ -46,7 +46,7 @@ checks = Checks("errors")
 for name, body, expect in CASES:
     run = run_lmp(args, body, "in." + name, expect_ok=False, timeout=120)
     errs = run.errors()
-    checks.true(run.returncode not in (0,) and run.returncode > 0,
+    checks.true(run.returncode > 0,  # > 0: LAMMPS stopped with an error; < 0: killed by a signal
                 "%s: lmp must fail cleanly (rc %d)" % (name, run.returncode))
     checks.true(len(errs) > 0 and any(expect in e for e in errs),
                 "%s: expected an ERROR containing %r, got %r" % (name, expect, errs))
