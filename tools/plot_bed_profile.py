@@ -27,13 +27,6 @@ def slab_volume(zc, r, z0, z1):
     return math.pi * (F(b) - F(a))
 
 
-def read_box(path):
-    with open(path) as f:
-        lines = f.read().splitlines()
-    i = lines.index(next(l for l in lines if l.startswith("ITEM: BOX BOUNDS")))
-    return [tuple(float(v) for v in lines[i + k].split()[:2]) for k in (1, 2, 3)]
-
-
 def profile(atoms, box, dz):
     (x0, x1), (y0, y1), (z0, z1) = box
     area = (x1 - x0) * (y1 - y0)
@@ -62,7 +55,7 @@ def main():
     a = p.parse_args()
     snap = read_dump(a.dump)[-1]
     atoms = snap["atoms"]
-    box = read_box(a.dump)
+    box = snap["box"]
     zc, prof = profile(atoms, box, a.bin)
     lines = ["# %s, timestep %d" % (os.path.basename(a.dump), snap["timestep"]),
              "# species  N  solid_volume  mean_height"]

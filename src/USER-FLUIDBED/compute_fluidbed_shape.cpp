@@ -18,7 +18,6 @@
 #include "atom_vec_ellipsoid.h"
 #include "error.h"
 #include "memory.h"
-#include "math_const.h"
 #include "update.h"
 
 #include "geometry/ellipsoid.h"
@@ -27,7 +26,6 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
-using MathConst::MY_PI;
 namespace geo = fluidbed::geometry;
 
 static constexpr double RAD2DEG = 57.295779513082320876798;
@@ -117,7 +115,7 @@ void ComputeFluidbedShape::compute_peratom()
     out[COL_AR] = inv.aspect_ratio;
     out[COL_SPHERICITY] = inv.sphericity;
     out[COL_THETA] = inv.sphere ? 0.0 : geo::angle_to_body_axis(n_body, inv.symmetry_axis) * RAD2DEG;
-    out[COL_PHIPERP] = 0.25 * MY_PI * inv.equivalent_diameter * inv.equivalent_diameter / aperp;
+    out[COL_PHIPERP] = geo::crosswise_sphericity(inv.equivalent_diameter, aperp);
     out[COL_APERP] = aperp;
     out[COL_VOLUME] = inv.volume;
   }

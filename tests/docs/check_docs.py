@@ -11,7 +11,7 @@ import sys
 here = os.path.dirname(os.path.abspath(__file__))
 repo = os.path.abspath(os.path.join(here, "..", ".."))
 sys.path.insert(0, os.path.join(repo, "tests", "lib"))
-from fluidbed_testlib import Checks  # noqa: E402
+from fluidbed_testlib import Checks, registered_styles  # noqa: E402
 
 SECTIONS = ["Syntax", "Examples", "Description", "Restart info", "Restrictions", "Related commands", "Default"]
 checks = Checks("docs")
@@ -22,10 +22,7 @@ for pat in ("examples/*/in.*", "tests/decks/*/in.*", "tests/decks/*/check.py"):
     for f in glob.glob(os.path.join(repo, pat)):
         decks += open(f).read()
 
-styles = []
-for h in sorted(glob.glob(os.path.join(repo, "src", "USER-FLUIDBED", "*.h"))):
-    for kind, name in re.findall(r"^(\w+)Style\(([^,]+),", open(h).read(), re.M):
-        styles.append((kind.lower(), name.strip()))
+styles = registered_styles(os.path.join(repo, "src", "USER-FLUIDBED"))
 checks.true(len(styles) > 0, "styles found")
 for kind, name in styles:
     page = "%s_%s" % (kind, name.replace("/", "_"))

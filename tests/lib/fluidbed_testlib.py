@@ -5,6 +5,7 @@ A check script ends with ``sys.exit(checks.report())``; report() prints each fai
 line "N passed, M failed" and returns the exit code (0 only if at least one check ran and none failed).
 """
 import argparse
+import glob
 import math
 import os
 import re
@@ -26,6 +27,16 @@ def deck_args(description):
     args.workdir = os.path.abspath(args.workdir)
     os.makedirs(args.workdir, exist_ok=True)
     return args
+
+
+def registered_styles(pkg_dir):
+    """(kind, name) of every style a package registers: the *Style(name,Class) macros of its headers,
+    e.g. ('compute', 'fluidbed/shape')."""
+    styles = []
+    for h in sorted(glob.glob(os.path.join(pkg_dir, "*.h"))):
+        for kind, name in re.findall(r"^(\w+)Style\(([^,]+),", open(h).read(), re.M):
+            styles.append((kind.lower(), name.strip()))
+    return styles
 
 
 class LammpsRun:
@@ -74,7 +85,7 @@ def run_lmp(args, deck_text, name="in.deck", variables=None, np=None, expect_ok=
 
 def read_dump(path):
     """Parse a LAMMPS text dump (dump custom / atom). Returns a list of snapshots, each a dict with
-    'timestep', 'columns' and 'atoms' (a dict id -> dict column -> float), atoms sorted by id."""
+    'timestep', 'columns', 'box' and 'atoms' (a dict id -> dict column -> float), atoms sorted by id."""
     snaps = []
     with open(path) as f:
         lines = f.read().splitlines()
@@ -83,6 +94,7 @@ def read_dump(path):
         if lines[i].startswith("ITEM: TIMESTEP"):
             step = int(lines[i + 1])
             natoms = int(lines[i + 3])
+            box = [tuple(float(v) for v in lines[i + 5 + k].split()[:2]) for k in range(3)]
             j = i + 4
             while not lines[j].startswith("ITEM: ATOMS"):
                 j += 1
@@ -92,7 +104,7 @@ def read_dump(path):
                 vals = line.split()
                 rec = {c: float(v) for c, v in zip(cols, vals)}
                 atoms[int(rec["id"])] = rec
-            snaps.append({"timestep": step, "columns": cols, "atoms": dict(sorted(atoms.items()))})
+            snaps.append({"timestep": step, "columns": cols, "box": box, "atoms": dict(sorted(atoms.items()))})
             i = j + 1 + natoms
         else:
             i += 1

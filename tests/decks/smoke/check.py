@@ -2,24 +2,20 @@
 """Smoke test: every style registered by src/USER-FLUIDBED (the *Style(...) macros in its headers)
 is listed by `lmp -h`, with the package in "Installed packages", and is instantiated by in.smoke,
 which must run to completion."""
-import glob
 import os
 import re
 import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
-from fluidbed_testlib import Checks, deck_args, lmp_env, read_thermo, run_lmp  # noqa: E402
+from fluidbed_testlib import Checks, deck_args, lmp_env, read_thermo, registered_styles, run_lmp  # noqa: E402
 
 here = os.path.dirname(os.path.abspath(__file__))
 pkg = os.path.join(here, "..", "..", "..", "src", "USER-FLUIDBED")
 args = deck_args(__doc__)
 checks = Checks("smoke")
 
-styles = []
-for h in sorted(glob.glob(os.path.join(pkg, "*.h"))):
-    for kind, name in re.findall(r"^(\w+)Style\(([^,]+),", open(h).read(), re.M):
-        styles.append((kind.lower(), name.strip()))
+styles = registered_styles(pkg)
 checks.true(len(styles) > 0, "the package registers at least one style")
 
 help_text = subprocess.run([args.lmp, "-h"], stdout=subprocess.PIPE, universal_newlines=True, env=lmp_env()).stdout

@@ -56,10 +56,11 @@ double projected_area_body(const Ellipsoid &e, const Vec3 &n)
   return kPi * std::sqrt((t1 * t1 + t2 * t2 + t3 * t3) / norm2);
 }
 
+double crosswise_sphericity(double dv, double aperp) { return 0.25 * kPi * dv * dv / aperp; }
+
 double crosswise_sphericity_body(const Ellipsoid &e, const Vec3 &n_body)
 {
-  const double dv = equivalent_diameter(e);
-  return 0.25 * kPi * dv * dv / projected_area_body(e, n_body);
+  return crosswise_sphericity(equivalent_diameter(e), projected_area_body(e, n_body));
 }
 
 bool is_sphere(const Ellipsoid &e, double rel_tol)
@@ -138,13 +139,7 @@ Vec3 lab_to_body(const Quat &q, const Vec3 &v)
 
 double orientation_angle(const Ellipsoid &e, const Quat &q, const Vec3 &dir)
 {
-  Vec3 axis_body{0.0, 0.0, 0.0};
-  axis_body[symmetry_axis_index(e)] = 1.0;
-  const Vec3 axis = body_to_lab(q, axis_body);
-  const double nd = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
-  double c = std::fabs(axis[0] * dir[0] + axis[1] * dir[1] + axis[2] * dir[2]) / nd;
-  c = std::min(1.0, c);
-  return std::acos(c);
+  return angle_to_body_axis(lab_to_body(q, dir), symmetry_axis_index(e));
 }
 
 namespace spheroid {

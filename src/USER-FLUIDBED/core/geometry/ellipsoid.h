@@ -37,6 +37,8 @@ double surface_area(const Ellipsoid &e);
 double sphericity(const Ellipsoid &e);
 // Area projected onto the plane normal to the unit vector n_body (body frame).
 double projected_area_body(const Ellipsoid &e, const Vec3 &n_body);
+// Crosswise sphericity from the equivalent diameter and the projected area: (pi d_v^2 / 4) / A_perp.
+double crosswise_sphericity(double dv, double aperp);
 // Crosswise sphericity for a flow along n_body (body frame).
 double crosswise_sphericity_body(const Ellipsoid &e, const Vec3 &n_body);
 
