@@ -8,26 +8,36 @@
      3. K_i and K_i v_i are deposited with the same weights, and the fluid advances one step with the drag
         implicit (core/fluid/fluid_solver.h);
      4. the drag fix interpolates the new fields back to the particles with the same weights.
-   Parallel design: the grid is replicated on every rank; particle contributions of the owned atoms are
-   deposited locally and summed with one MPI_Allreduce per field set, and every rank advances the same fluid
-   state (identical inputs -> identical fields). Memory and communication are O(cells) per rank.
+   Parallel design (core/fluid/block.h): the grid is decomposed like the particles. Each rank owns the
+   cells whose centres lie in its subdomain and stores its fields on them plus a halo of ghost cells wide
+   enough for the particle mapping (the largest particle, the kernel, the neighbor skin). Owned atoms
+   deposit into owned and ghost cells; a reverse halo exchange adds the ghost contributions to their
+   owners, a forward exchange returns the totals, so every atom interpolates from its own rank's cells.
+   The fluid step runs on the owned cells with ghost exchanges before each stencil and a distributed
+   conjugate-gradient pressure solve (fluid_solver.h). Memory and the fluid work per rank are
+   O(cells / ranks + halo); outputs are reduced, VTK and restart files are gathered on rank 0 in the
+   global cell order (a restart may use another number of ranks).
 ------------------------------------------------------------------------- */
 
 #include "fix_fluidbed_cfd.h"
 
 #include "fix_fluidbed_drag.h"
+#include "fluidbed_mpi_halo.h"
 
 #include "atom.h"
+#include "atom_vec_ellipsoid.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "input.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "update.h"
 #include "utils.h"
 #include "variable.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <exception>
@@ -45,7 +55,7 @@ enum { A_Z, A_EPS, A_PTOT, A_PDYN, A_UZ, A_NCOLS };
 /* ---------------------------------------------------------------------- */
 
 FixFluidbedCFD::FixFluidbedCFD(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), drag(nullptr), turbulence(0), every(1), u0_const(0.0), u0_var(nullptr), u0_ivar(-1), u0_now(0.0),
+    Fix(lmp, narg, arg), halo_user(0), out_dp_dyn(0.0), out_bed_eps(1.0), drag(nullptr), turbulence(0), every(1), u0_const(0.0), u0_var(nullptr), u0_ivar(-1), u0_now(0.0),
     bed_threshold(0.99), last_solve_step(-1), nspecies(0), floored(0), entrained(0.0), warned_cfl(0),
     warned_visc(0), cached_nlocal(0), vtk_every(0), vtk_nsum(0)
 {
@@ -158,6 +168,15 @@ FixFluidbedCFD::FixFluidbedCFD(LAMMPS *lmp, int narg, char **arg) :
           error->all(FLERR, "Fix fluidbed/cfd: bounds in the periodic direction {} must equal the box", "xyz"[d]);
       }
       iarg += 7;
+    } else if (kw == "halo") {
+      need(1);
+      if (strcmp(arg[iarg + 1], "auto") == 0) {
+        halo_user = 0;
+      } else {
+        halo_user = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+        if (halo_user < 1) error->all(FLERR, "Fix fluidbed/cfd: halo {} must be auto or >= 1 cells", arg[iarg + 1]);
+      }
+      iarg += 2;
     } else if (kw == "turbulence") {
       need(1);
       const std::string model = arg[iarg + 1];
@@ -189,16 +208,17 @@ FixFluidbedCFD::FixFluidbedCFD(LAMMPS *lmp, int narg, char **arg) :
   if (domain->periodicity[2]) error->all(FLERR, "Fix fluidbed/cfd: z is the flow direction and must not be periodic");
   if (domain->dimension != 3) error->all(FLERR, "Fix fluidbed/cfd requires a 3d simulation");
 
+  if (domain->triclinic) error->all(FLERR, "Fix fluidbed/cfd requires an orthogonal simulation box");
   try {
     grid = fl::Grid(n, lo, hi, {domain->periodicity[0] != 0, domain->periodicity[1] != 0, false});
-    solver = std::make_unique<fl::FluidSolver>(grid, params);
-    if (turbulence) {
-      kepsilon = std::make_unique<fl::KEpsilon>(grid, kparams);
-      kepsilon->initialise(u0_var ? 0.0 : u0_const);
-    }
+    // validate the parameters once on the whole grid (cheap: no fields beyond the grid's size are kept)
+    fl::FluidSolver check(fl::Grid({1, 1, 1}, lo, hi, grid.periodic), params);
+    if (turbulence) fl::KEpsilon(fl::Grid({1, 1, 1}, lo, hi, grid.periodic), kparams);
   } catch (std::exception &e) {
     error->all(FLERR, "Fix fluidbed/cfd: {}", e.what());
   }
+  decompose(false);
+  if (kepsilon) kepsilon->initialise(u0_var ? 0.0 : u0_const);
 
   restart_global = 1;
   vector_flag = 1;
@@ -231,6 +251,8 @@ void FixFluidbedCFD::register_drag(FixFluidbedDrag *d)
 void FixFluidbedCFD::init()
 {
   if (!drag) error->all(FLERR, "Fix fluidbed/cfd {} has no fix fluidbed/drag using it (the drag fix is required)", id);
+  // the subdomains (balance, processors) or the particle sizes may have changed since the last run
+  decompose(true);
   if (u0_var) {
     u0_ivar = input->variable->find(u0_var);
     if (u0_ivar < 0) error->all(FLERR, "Fix fluidbed/cfd: inlet variable {} does not exist", u0_var);
@@ -252,29 +274,188 @@ void FixFluidbedCFD::init()
 
 /* ---------------------------------------------------------------------- */
 
-void FixFluidbedCFD::allreduce(std::vector<double> &v)
+// ---- decomposition
+
+fl::CellBox FixFluidbedCFD::owned_box() const
 {
-  if (comm->nprocs == 1 || v.empty()) return;
-  std::vector<double> tmp(v.size());
-  MPI_Allreduce(v.data(), tmp.data(), int(v.size()), MPI_DOUBLE, MPI_SUM, world);
-  v.swap(tmp);
+  // the cells whose centres lie in [sublo, subhi); neighbouring ranks compute their common boundary from
+  // the same subdomain coordinate, so the boxes tile the grid
+  fl::CellBox b;
+  for (int d = 0; d < 3; d++) {
+    auto first_at_or_above = [&](double x) {
+      const double q = std::ceil((x - grid.lo[d]) / grid.h[d] - 0.5);
+      return int(std::max(0.0, std::min(double(grid.n[d]), q)));
+    };
+    b.lo[d] = first_at_or_above(domain->sublo[d]);
+    b.hi[d] = first_at_or_above(domain->subhi[d]);
+    if (comm->myloc[d] == comm->procgrid[d] - 1 && comm->style == 0) b.hi[d] = grid.n[d];
+    if (comm->myloc[d] == 0 && comm->style == 0) b.lo[d] = 0;
+    if (b.hi[d] < b.lo[d]) b.hi[d] = b.lo[d];
+  }
+  return b;
 }
+
+std::array<int, 3> FixFluidbedCFD::halo_width()
+{
+  if (halo_user > 0) return {{halo_user, halo_user, halo_user}};
+  // reach of one particle's mapping beyond its centre
+  double rmax = 0.0;
+  const int nlocal = atom->nlocal;
+  auto *avec = dynamic_cast<AtomVecEllipsoid *>(atom->style_match("ellipsoid"));
+  for (int i = 0; i < nlocal; i++) {
+    if (avec && atom->ellipsoid && atom->ellipsoid[i] >= 0) {
+      const double *sh = avec->bonus[atom->ellipsoid[i]].shape;
+      rmax = std::max(rmax, std::max(sh[0], std::max(sh[1], sh[2])));
+    } else if (atom->radius) {
+      rmax = std::max(rmax, atom->radius[i]);
+    }
+  }
+  double all = 0.0;
+  MPI_Allreduce(&rmax, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  double reach = 0.0;
+  if (mapping.kind == fl::Mapping::Divided) reach = all;
+  else if (mapping.kind == fl::Mapping::Kernel) reach = mapping.cutoff * mapping.sigma;
+  // owned atoms may stray from their subdomain by up to the skin before they migrate
+  reach += neighbor->skin;
+  std::array<int, 3> h;
+  for (int d = 0; d < 3; d++) h[d] = 1 + int(std::ceil(reach / grid.h[d]));
+  return h;
+}
+
+void FixFluidbedCFD::decompose(bool keep_state)
+{
+  const fl::CellBox mine = owned_box();
+  const std::array<int, 3> hw = halo_width();
+  std::vector<int> mybox = {mine.lo[0], mine.lo[1], mine.lo[2], mine.hi[0], mine.hi[1], mine.hi[2]};
+  std::vector<int> all(6 * std::size_t(comm->nprocs));
+  MPI_Allgather(mybox.data(), 6, MPI_INT, all.data(), 6, MPI_INT, world);
+  std::vector<fl::CellBox> nb(comm->nprocs);
+  for (int r = 0; r < comm->nprocs; r++)
+    for (int d = 0; d < 3; d++) {
+      nb[r].lo[d] = all[6 * r + d];
+      nb[r].hi[d] = all[6 * r + 3 + d];
+    }
+  if (solver && nb == boxes && hw == block.halo()) return;  // unchanged
+
+  // keep the fluid state across a new decomposition: through the whole-grid (restart) layout
+  std::vector<double> state;
+  bool had_old = false;
+  if (keep_state && solver) {
+    state = state_global(true);
+    had_old = solver->have_old_flux();
+  }
+  try {
+    block = fl::Block(grid, mine, hw);
+    halo = std::make_shared<FluidbedMpiHalo>(block, nb, world);
+    solver = std::make_unique<fl::FluidSolver>(block, params, halo);
+    if (turbulence) kepsilon = std::make_unique<fl::KEpsilon>(block, kparams);
+  } catch (std::exception &e) {
+    error->all(FLERR, "Fix fluidbed/cfd: cannot decompose the fluid grid over the subdomains: {}", e.what());
+  }
+  boxes = nb;
+  if (!state.empty()) load_state_global(state.data(), had_old);
+  solids.assign(block.size(), 0.0);
+  vtk_sum.clear();
+  vtk_nsum = 0;
+  cached_nlocal = 0;
+  woff.clear();
+  wlist.clear();
+  update_outputs();
+}
+
+// Whole-grid fields from the owned cells of all ranks: packed holds nfields x nowned values (field-major,
+// owned-box order); the result (field-major, global order) is on rank 0 only, or on all ranks.
+std::vector<double> FixFluidbedCFD::gather_global(const std::vector<double> &packed, int nfields, bool all)
+{
+  const int np = comm->nprocs;
+  std::vector<int> counts(np), displs(np);
+  for (int r = 0; r < np; r++) counts[r] = int(boxes[r].count()) * nfields;
+  for (int r = 1; r < np; r++) displs[r] = displs[r - 1] + counts[r - 1];
+  const std::size_t total = std::size_t(displs[np - 1]) + counts[np - 1];
+  std::vector<double> recv((all || comm->me == 0) ? total : 0);
+  if (all)
+    MPI_Allgatherv(packed.data(), counts[comm->me], MPI_DOUBLE, recv.data(), counts.data(), displs.data(),
+                   MPI_DOUBLE, world);
+  else
+    MPI_Gatherv(packed.data(), counts[comm->me], MPI_DOUBLE, recv.data(), counts.data(), displs.data(),
+                MPI_DOUBLE, 0, world);
+  if (!all && comm->me != 0) return {};
+  const std::size_t nc = grid.ncells();
+  std::vector<double> global(std::size_t(nfields) * nc, 0.0);
+  for (int r = 0; r < np; r++) {
+    const fl::CellBox &b = boxes[r];
+    const std::size_t no = b.count();
+    const double *src = recv.data() + displs[r];
+    for (int f = 0; f < nfields; f++) {
+      std::size_t m = 0;
+      for (int k = b.lo[2]; k < b.hi[2]; k++)
+        for (int j = b.lo[1]; j < b.hi[1]; j++)
+          for (int i = b.lo[0]; i < b.hi[0]; i++) global[f * nc + grid.index(i, j, k)] = src[f * no + m++];
+    }
+  }
+  return global;
+}
+
+// the restartable fluid state in the whole-grid layout: the solver's fields, then (k-epsilon) k, e, mu_t, mu_wall
+std::vector<double> FixFluidbedCFD::state_global(bool all)
+{
+  std::vector<double> packed;
+  solver->pack_owned(packed);
+  int nfields = fl::FluidSolver::kStateFields;
+  if (kepsilon) {
+    const std::size_t no = block.nowned();
+    const std::size_t base = packed.size();
+    packed.resize(base + 4 * no);
+    block.pack_owned(kepsilon->k, packed.data() + base);
+    block.pack_owned(kepsilon->e, packed.data() + base + no);
+    block.pack_owned(kepsilon->mut, packed.data() + base + 2 * no);
+    block.pack_owned(solver->mu_wall, packed.data() + base + 3 * no);
+    nfields += 4;
+  }
+  return gather_global(packed, nfields, all);
+}
+
+void FixFluidbedCFD::load_state_global(const double *state, bool have_old_flux)
+{
+  solver->unpack_global(state, have_old_flux);
+  if (kepsilon) {
+    const std::size_t nc = grid.ncells();
+    const double *t = state + fl::FluidSolver::kStateFields * nc;
+    block.extract(t, kepsilon->k);
+    block.extract(t + nc, kepsilon->e);
+    block.extract(t + 2 * nc, kepsilon->mut);
+    block.extract(t + 3 * nc, solver->mu_wall);
+    solver->mu_t = kepsilon->mut;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
 
 void FixFluidbedCFD::map_atom(int i, const double *x, std::vector<fl::CellWeight> &out)
 {
   FluidbedParticleGeom g;
   drag->geometry(i, g);
   fl::map_particle(grid, mapping, x, g.semi, g.rot, out);
+  for (auto &cw : out) {
+    std::size_t local;
+    if (!block.local_of_global(cw.cell, local))
+      error->one(FLERR,
+                 "Fix fluidbed/cfd: particle {} at ({}, {}, {}) maps to fluid cell {} beyond this rank's halo of "
+                 "{} {} {} cells (a particle larger than at the start of the run, or moving farther than the "
+                 "neighbor skin between re-neighborings): set the halo keyword",
+                 atom->tag[i], x[0], x[1], x[2], cw.cell, block.halo()[0], block.halo()[1], block.halo()[2]);
+    cw.cell = local;
+  }
 }
 
 void FixFluidbedCFD::deposit_particles(FixFluidbedDrag *d)
 {
   drag = d;
-  const std::size_t nc = grid.ncells();
+  const std::size_t nc = block.size();
   nspecies = drag->nspecies();
   const int ns = nspecies;
-  std::vector<double> buf(nc * (1 + 3 * std::size_t(ns)), 0.0);  // solids | phi | invdv | invdp
-  double *sol = buf.data(), *phi = sol + nc, *idv = phi + nc * ns, *idp = idv + nc * ns;
+  solids.assign(nc, 0.0);
+  for (auto *v : {&species_phi, &species_invdv, &species_invdp}) v->assign(ns, std::vector<double>(nc, 0.0));
   const int nlocal = atom->nlocal;
   double **x = atom->x;
   woff.assign(nlocal + 1, 0);
@@ -294,30 +475,38 @@ void FixFluidbedCFD::deposit_particles(FixFluidbedDrag *d)
                    atom->tag[i], "xyz"[k], x[i][k], grid.lo[k], grid.hi(k));
     FluidbedParticleGeom g;
     drag->geometry(i, g);
-    fl::map_particle(grid, mapping, x[i], g.semi, g.rot, scratch);
+    map_atom(i, x[i], scratch);
     for (const auto &cw : scratch) {
       const double wv = cw.w * g.volume;
-      sol[cw.cell] += wv;
-      phi[s * nc + cw.cell] += wv;
-      idv[s * nc + cw.cell] += wv / g.d_v;
-      idp[s * nc + cw.cell] += wv / g.d_p_vertical;
+      solids[cw.cell] += wv;
+      species_phi[s][cw.cell] += wv;
+      species_invdv[s][cw.cell] += wv / g.d_v;
+      species_invdp[s][cw.cell] += wv / g.d_p_vertical;
       wlist.push_back(cw);
     }
   }
   woff[nlocal] = int(wlist.size());
   cached_nlocal = nlocal;
-  allreduce(buf);  // (replaces the buffer: take the field pointers again)
-  sol = buf.data(), phi = sol + nc, idv = phi + nc * ns, idp = idv + nc * ns;
   MPI_Allreduce(&nentr, &entrained, 1, MPI_DOUBLE, MPI_SUM, world);
 
+  // ghost deposits to their owners, then the totals back to every ghost
+  std::vector<std::vector<double> *> fields{&solids};
+  for (int sp = 0; sp < ns; sp++) {
+    fields.push_back(&species_phi[sp]);
+    fields.push_back(&species_invdv[sp]);
+    fields.push_back(&species_invdp[sp]);
+  }
+  halo->reverse(fields);
+  fields.erase(fields.begin());  // eps: set_solids_volume fills its ghosts
   const double V = grid.cell_volume();
-  solids.assign(sol, sol + nc);
-  species_phi.assign(phi, phi + nc * ns);
-  species_invdv.assign(idv, idv + nc * ns);
-  species_invdp.assign(idp, idp + nc * ns);
-  for (auto *v : {&species_phi, &species_invdv, &species_invdp})
-    for (double &q : *v) q /= V;
-  floored = solver->set_solids_volume(solids);
+  for (int sp = 0; sp < ns; sp++)
+    for (auto *v : {&species_phi[sp], &species_invdv[sp], &species_invdp[sp]})
+      for (std::size_t c : block.owned_cells()) (*v)[c] /= V;
+  halo->forward(fields, true);
+  double fl_local = solver->set_solids_volume(solids), fl_all = 0.0;
+  MPI_Allreduce(&fl_local, &fl_all, 1, MPI_DOUBLE, MPI_SUM, world);
+  floored = int(fl_all);
+  update_outputs();
 }
 
 bool FixFluidbedCFD::local_fluid(int i, const double *x, FluidbedLocalFluid &out, bool use_cache)
@@ -334,7 +523,6 @@ bool FixFluidbedCFD::local_fluid(int i, const double *x, FluidbedLocalFluid &out
     w = scratch.data();
     nw = scratch.size();
   }
-  const std::size_t nc = grid.ncells();
   const fl::FluidSolver &s = *solver;
   out.eps = 0.0;
   for (int m = 0; m < 3; m++) out.u[m] = out.gradp[m] = 0.0;
@@ -353,11 +541,12 @@ bool FixFluidbedCFD::local_fluid(int i, const double *x, FluidbedLocalFluid &out
   out.mix.species.clear();
   for (int sp = 0; sp < nspecies; sp++) {
     double phi = 0.0, idv = 0.0, idp = 0.0;
+    const double *P = species_phi[sp].data(), *IV = species_invdv[sp].data(), *IP = species_invdp[sp].data();
     for (std::size_t k = 0; k < nw; k++) {
-      const std::size_t c = sp * nc + w[k].cell;
-      phi += w[k].w * species_phi[c];
-      idv += w[k].w * species_invdv[c];
-      idp += w[k].w * species_invdp[c];
+      const std::size_t c = w[k].cell;
+      phi += w[k].w * P[c];
+      idv += w[k].w * IV[c];
+      idp += w[k].w * IP[c];
     }
     if (phi > 0.0) out.mix.species.push_back({phi, phi / idv, phi / idp});
   }
@@ -367,39 +556,35 @@ bool FixFluidbedCFD::local_fluid(int i, const double *x, FluidbedLocalFluid &out
 void FixFluidbedCFD::solve_fluid(FixFluidbedDrag *d, const double *kcoef)
 {
   drag = d;
-  const std::size_t nc = grid.ncells();
-  std::vector<double> buf(4 * nc, 0.0);  // beta | S_x | S_y | S_z
+  const std::size_t nc = block.size();
+  fl::FluidSolver &S = *solver;
+  std::fill(S.beta.begin(), S.beta.end(), 0.0);
+  for (int m = 0; m < 3; m++) std::fill(S.source[m].begin(), S.source[m].end(), 0.0);
   double **v = atom->v;
   const int n = std::min(atom->nlocal, cached_nlocal);
+  const double V = grid.cell_volume();
   for (int i = 0; i < n; i++)
     for (int k = woff[i]; k < woff[i + 1]; k++) {
       const std::size_t c = wlist[k].cell;
-      const double wk = wlist[k].w * kcoef[i];
-      buf[c] += wk;
-      for (int m = 0; m < 3; m++) buf[(1 + m) * nc + c] += wk * v[i][m];
+      const double wk = wlist[k].w * kcoef[i] / V;
+      S.beta[c] += wk;
+      for (int m = 0; m < 3; m++) S.source[m][c] += wk * v[i][m];
     }
-  allreduce(buf);
-  const double V = grid.cell_volume();
-  for (std::size_t c = 0; c < nc; c++) {
-    solver->beta[c] = buf[c] / V;
-    for (int m = 0; m < 3; m++) solver->source[m][c] = buf[(1 + m) * nc + c] / V;
-  }
+  halo->reverse({&S.beta, &S.source[0], &S.source[1], &S.source[2]});
   u0_now = u0_var ? input->variable->compute_equal(u0_ivar) : u0_const;
   if (!(u0_now >= 0.0) || !std::isfinite(u0_now))
     error->all(FLERR, "Fix fluidbed/cfd: inlet velocity {} from variable {} must be finite and >= 0", u0_now,
                u0_var ? u0_var : "");
   const double dtf = every * update->dt;
   try {
-    report = solver->step(dtf, u0_now);
+    report = S.step(dtf, u0_now);
     if (kepsilon) {
-      kepsilon->step(*solver, dtf, u0_now);
+      kepsilon->step(S, dtf, u0_now);
       // explicit diffusion stability with the eddy viscosity
-      double dn = 0.0;
-      for (std::size_t c = 0; c < nc; c++) {
-        double s = 0.0;
-        for (int d = 0; d < 3; d++) s += dtf / (grid.h[d] * grid.h[d]);
-        dn = std::max(dn, (params.mu + kepsilon->mut[c]) / params.rho * s);
-      }
+      double dn = 0.0, s = 0.0;
+      for (int dd = 0; dd < 3; dd++) s += dtf / (grid.h[dd] * grid.h[dd]);
+      for (std::size_t c : block.owned_cells()) dn = std::max(dn, (params.mu + kepsilon->mut[c]) / params.rho * s);
+      dn = halo->max(dn);
       if (dn > 0.25 && !warned_visc && comm->me == 0) {
         error->warning(FLERR, "Fix fluidbed/cfd: viscous number with the eddy viscosity {:.3g} > 0.25: reduce 'every'",
                        dn);
@@ -409,6 +594,7 @@ void FixFluidbedCFD::solve_fluid(FixFluidbedDrag *d, const double *kcoef)
   } catch (std::exception &e) {
     error->all(FLERR, "Fix fluidbed/cfd {}: {} at step {}", id, e.what(), update->ntimestep);
   }
+  (void) nc;
   if (!report.converged && comm->me == 0)
     error->warning(FLERR, "Fix fluidbed/cfd: pressure solve stopped at maxiter {} with residual {:.3g} > tol {:.3g}",
                    params.maxiter, report.residual, params.tol);
@@ -422,34 +608,39 @@ void FixFluidbedCFD::solve_fluid(FixFluidbedDrag *d, const double *kcoef)
   // force of the particles on the fluid (drag reaction): -sum_c V (beta u - S)
   for (int m = 0; m < 3; m++) {
     double f = 0.0;
-    for (std::size_t c = 0; c < nc; c++) f -= V * (solver->beta[c] * solver->u[m][c] - solver->source[m][c]);
+    for (std::size_t c : block.owned_cells()) f -= V * (S.beta[c] * S.u[m][c] - S.source[m][c]);
     fluid_reaction[m] = f;
   }
+  halo->sum(fluid_reaction, 3);
   last_solve_step = update->ntimestep;
+  update_outputs();
   if (vtk_every > 0) write_vtk(update->ntimestep);
 }
 
 /* ---------------------------------------------------------------------- */
 
-double FixFluidbedCFD::bed_voidage() const
+void FixFluidbedCFD::update_outputs()
 {
-  double s = 0.0;
-  int n = 0;
-  for (double e : solver->eps)
-    if (e < bed_threshold) {
-      s += e;
-      n++;
+  // collective: every output a thermo or fix ave/* call may read, replicated on all ranks
+  profiles = solver->layer_profiles();
+  out_dp_dyn = solver->inlet_dynamic_pressure();
+  double bed[2] = {0.0, 0.0};
+  for (std::size_t c : block.owned_cells())
+    if (solver->eps[c] < bed_threshold) {
+      bed[0] += solver->eps[c];
+      bed[1] += 1.0;
     }
-  return n ? s / n : 1.0;
+  halo->sum(bed, 2);
+  out_bed_eps = bed[1] > 0.0 ? bed[0] / bed[1] : 1.0;
 }
 
 double FixFluidbedCFD::compute_vector(int n)
 {
   const double H = grid.hi(2) - grid.lo[2];
   switch (n) {
-    case V_DP_TOTAL: return solver->inlet_dynamic_pressure() + params.rho * params.gravity * H;
-    case V_DP_DYN: return solver->inlet_dynamic_pressure();
-    case V_BED_EPS: return bed_voidage();
+    case V_DP_TOTAL: return out_dp_dyn + params.rho * params.gravity * H;
+    case V_DP_DYN: return out_dp_dyn;
+    case V_BED_EPS: return out_bed_eps;
     case V_U0: return u0_now;
     case V_CONTINUITY: return report.continuity;
     case V_ITER: return report.iterations;
@@ -468,127 +659,117 @@ double FixFluidbedCFD::compute_vector(int n)
 double FixFluidbedCFD::compute_array(int row, int col)
 {
   const int k = row;
-  const double H = grid.hi(2);
   const double z = grid.centre(2, k);
-  double eps = 0.0, uz = 0.0;
-  for (int j = 0; j < grid.n[1]; j++)
-    for (int i = 0; i < grid.n[0]; i++) {
-      const std::size_t c = grid.index(i, j, k);
-      eps += solver->eps[c];
-      uz += solver->u[2][c] * solver->eps[c];
-    }
-  const double nl = double(grid.n[0]) * grid.n[1];
-  const double pd = solver->layer_pressure(k);
+  const double *pr = &profiles[3 * std::size_t(k)];
   switch (col) {
     case A_Z: return z;
-    case A_EPS: return eps / nl;
-    case A_PTOT: return pd + params.rho * params.gravity * (H - z);
-    case A_PDYN: return pd;
-    case A_UZ: return uz / nl;
+    case A_EPS: return pr[0];
+    case A_PTOT: return pr[1] + params.rho * params.gravity * (grid.hi(2) - z);
+    case A_PDYN: return pr[1];
+    case A_UZ: return pr[2];
   }
   return 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
 
+// Restart layout (version 2, whole-grid cell order, independent of the decomposition):
+//   version nx ny nz turbulence have_old_flux last_solve_step u0 nfields | nfields x ncells values
+static constexpr int kRestartVersion = 2;
+static constexpr int kRestartHeader = 9;
+
 void FixFluidbedCFD::write_restart(FILE *fp)
 {
-  std::vector<double> state = solver->pack_state();
-  if (kepsilon) {
-    state.insert(state.end(), kepsilon->k.begin(), kepsilon->k.end());
-    state.insert(state.end(), kepsilon->e.begin(), kepsilon->e.end());
-    state.insert(state.end(), kepsilon->mut.begin(), kepsilon->mut.end());
-    state.insert(state.end(), solver->mu_wall.begin(), solver->mu_wall.end());
-  }
-  state.push_back(double(turbulence));
-  state.push_back(double(last_solve_step));
-  state.push_back(u0_now);
-  state.insert(state.begin(), double(state.size()));
-  if (comm->me == 0) {
-    int size = int(state.size() * sizeof(double));
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(state.data(), sizeof(double), state.size(), fp);
-  }
+  const std::vector<double> global = state_global(false);
+  if (comm->me != 0) return;
+  const int nfields = fl::FluidSolver::kStateFields + (kepsilon ? 4 : 0);
+  std::vector<double> head = {double(kRestartVersion), double(grid.n[0]), double(grid.n[1]), double(grid.n[2]),
+                              double(turbulence), solver->have_old_flux() ? 1.0 : 0.0, double(last_solve_step),
+                              u0_now, double(nfields)};
+  const std::size_t total = head.size() + global.size();
+  if (total * sizeof(double) > std::size_t(MAXSMALLINT))
+    error->one(FLERR, "Fix fluidbed/cfd: the fluid state of {} cells is too large for a restart file", grid.ncells());
+  int size = int(total * sizeof(double));
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(head.data(), sizeof(double), head.size(), fp);
+  fwrite(global.data(), sizeof(double), global.size(), fp);
 }
 
 void FixFluidbedCFD::restart(char *buf)
 {
-  const double *list = reinterpret_cast<double *>(buf);
-  const std::size_t n = std::size_t(list[0]);
-  if (n < 2) error->all(FLERR, "Fix fluidbed/cfd: restart data is corrupt");
-  const int had_turbulence = int(list[n - 2]);
+  const double *h = reinterpret_cast<double *>(buf);
+  if (int(h[0]) != kRestartVersion)
+    error->all(FLERR, "Fix fluidbed/cfd: the restart file holds fluid state version {} (this build reads {})",
+               int(h[0]), kRestartVersion);
+  if (int(h[1]) != grid.n[0] || int(h[2]) != grid.n[1] || int(h[3]) != grid.n[2])
+    error->all(FLERR, "Fix fluidbed/cfd: the restart file has a {}x{}x{} grid but the fix has {}x{}x{}", int(h[1]),
+               int(h[2]), int(h[3]), grid.n[0], grid.n[1], grid.n[2]);
+  const int had_turbulence = int(h[4]);
   if (had_turbulence != turbulence)
     error->all(FLERR, "Fix fluidbed/cfd: the restart file has turbulence {} but the fix has {}",
                had_turbulence ? "k-epsilon" : "laminar", turbulence ? "k-epsilon" : "laminar");
-  const std::size_t nturb = turbulence ? 4 * grid.ncells() : 0;
-  if (n < 3 + nturb) error->all(FLERR, "Fix fluidbed/cfd: restart data is corrupt");
-  std::vector<double> state(list + 1, list + 1 + (n - 3 - nturb));
-  if (kepsilon) {
-    const double *t = list + 1 + (n - 3 - nturb);
-    const std::size_t nc = grid.ncells();
-    std::copy(t, t + nc, kepsilon->k.begin());
-    std::copy(t + nc, t + 2 * nc, kepsilon->e.begin());
-    std::copy(t + 2 * nc, t + 3 * nc, kepsilon->mut.begin());
-    std::copy(kepsilon->mut.begin(), kepsilon->mut.end(), solver->mu_t.begin());
-    std::copy(t + 3 * nc, t + 4 * nc, solver->mu_wall.begin());
-  }
-  try {
-    solver->unpack_state(state);
-  } catch (std::exception &e) {
-    error->all(FLERR, "Fix fluidbed/cfd: {} (was the grid changed?)", e.what());
-  }
-  last_solve_step = bigint(list[n - 1]);
-  u0_now = list[n];
+  const int nfields = fl::FluidSolver::kStateFields + (turbulence ? 4 : 0);
+  if (int(h[8]) != nfields) error->all(FLERR, "Fix fluidbed/cfd: restart data is corrupt");
+  load_state_global(h + kRestartHeader, h[5] != 0.0);
+  last_solve_step = bigint(h[6]);
+  u0_now = h[7];
+  update_outputs();
 }
 
 double FixFluidbedCFD::memory_usage()
 {
-  const double nc = double(grid.ncells());
-  // solver fields (~20 doubles per cell), deposit fields, and the pressure system: 7-point matrix,
-  // its incomplete-Cholesky factor, the assembly triplets and the CG work vectors (~90 doubles per cell)
-  return nc * sizeof(double) * (20 + 1 + 3 * nspecies + 90) + double(wlist.capacity()) * sizeof(fl::CellWeight);
+  const double nc = double(block.size());
+  // solver fields and step work arrays (~40 doubles per ext cell), deposit fields, and the pressure
+  // system of the owned cells: its matrix, incomplete-Cholesky factor and CG work vectors (~50 doubles)
+  return nc * sizeof(double) * (40 + 1 + 3 * nspecies) + double(block.nowned()) * sizeof(double) * 50 +
+      double(wlist.capacity()) * sizeof(fl::CellWeight);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixFluidbedCFD::write_vtk(bigint step)
 {
-  const std::size_t nc = grid.ncells();
   const int ns = nspecies;
-  const std::size_t nf = 6 + ns;  // eps, ux, uy, uz, p_dyn, p_total, solids per species
+  const int nturb = kepsilon ? 3 : 0;
+  const int nf = 6 + ns;  // eps, ux, uy, uz, p_dyn, p_total, solids per species (time-averaged)
+  const std::size_t no = block.nowned();
+  const std::vector<std::size_t> &owned = block.owned_cells();
   const double Htop = grid.hi(2);
-  if (vtk_sum.size() != nf * nc) {
-    vtk_sum.assign(nf * nc, 0.0);
+  // instantaneous fields of the owned cells (field-major), then the turbulence fields
+  std::vector<double> now(std::size_t(nf + nturb) * no);
+  for (std::size_t m = 0; m < no; m++) {
+    const std::size_t c = owned[m];
+    int ijk[3];
+    block.coords(c, ijk);
+    double *col = now.data() + m;
+    col[0] = solver->eps[c];
+    for (int q = 0; q < 3; q++) col[(1 + q) * no] = solver->u[q][c];
+    col[4 * no] = solver->p[c];
+    col[5 * no] = solver->p[c] + params.rho * params.gravity * (Htop - grid.centre(2, ijk[2]));
+    for (int s = 0; s < ns; s++) col[(6 + s) * no] = species_phi[s][c];
+    if (kepsilon) {
+      col[nf * no] = kepsilon->k[c];
+      col[(nf + 1) * no] = kepsilon->e[c];
+      col[(nf + 2) * no] = kepsilon->mut[c];
+    }
+  }
+  if (vtk_sum.size() != std::size_t(nf) * no) {
+    vtk_sum.assign(std::size_t(nf) * no, 0.0);
     vtk_nsum = 0;
   }
-  auto ptotal = [&](std::size_t c) {
-    const int k = int(c / (std::size_t(grid.n[0]) * grid.n[1]));
-    return solver->p[c] + params.rho * params.gravity * (Htop - grid.centre(2, k));
-  };
-  for (std::size_t c = 0; c < nc; c++) {
-    vtk_sum[c] += solver->eps[c];
-    for (int m = 0; m < 3; m++) vtk_sum[(1 + m) * nc + c] += solver->u[m][c];
-    vtk_sum[4 * nc + c] += solver->p[c];
-    vtk_sum[5 * nc + c] += ptotal(c);
-    for (int s = 0; s < ns; s++) vtk_sum[(6 + s) * nc + c] += species_phi[s * nc + c];
-  }
+  for (std::size_t q = 0; q < vtk_sum.size(); q++) vtk_sum[q] += now[q];
   vtk_nsum++;
   if (step % vtk_every != 0) return;
+  std::vector<double> avg(vtk_sum);
+  for (double &a : avg) a /= vtk_nsum;
+  const std::vector<double> gnow = gather_global(now, nf + nturb, false);
+  const std::vector<double> gavg = gather_global(avg, nf, false);
   if (comm->me == 0) {
-    auto write = [&](const std::string &name, bool average) {
+    const std::size_t nc = grid.ncells();
+    auto write = [&](const std::string &name, const std::vector<double> &F, bool average) {
       FILE *fp = fopen(name.c_str(), "w");
       if (!fp) error->one(FLERR, "Fix fluidbed/cfd: cannot open VTK file {}", name);
-      const double a = average ? 1.0 / vtk_nsum : 1.0;
-      auto field = [&](std::size_t f, std::size_t c) {
-        if (average) return vtk_sum[f * nc + c] * a;
-        switch (f) {
-          case 0: return solver->eps[c];
-          case 1: case 2: case 3: return solver->u[f - 1][c];
-          case 4: return solver->p[c];
-          case 5: return ptotal(c);
-        }
-        return species_phi[(f - 6) * nc + c];
-      };
+      auto field = [&](std::size_t f, std::size_t c) { return F[f * nc + c]; };
       fprintf(fp, "# vtk DataFile Version 3.0\nfluidbed/cfd %s step " BIGINT_FORMAT "%s\nASCII\n", id, step,
               average ? " time-averaged" : "");
       fprintf(fp, "DATASET STRUCTURED_POINTS\nDIMENSIONS %d %d %d\n", grid.n[0] + 1, grid.n[1] + 1, grid.n[2] + 1);
@@ -603,21 +784,20 @@ void FixFluidbedCFD::write_vtk(bigint step)
         fprintf(fp, "SCALARS solids_fraction_%d double 1\nLOOKUP_TABLE default\n", s + 1);
         for (std::size_t c = 0; c < nc; c++) fprintf(fp, "%.8g\n", field(6 + s, c));
       }
-      if (kepsilon && !average) {
-        const std::vector<double> *tf[3] = {&kepsilon->k, &kepsilon->e, &kepsilon->mut};
+      if (nturb && !average) {
         const char *tn[3] = {"k", "epsilon_turbulence", "mu_t"};
         for (int q = 0; q < 3; q++) {
           fprintf(fp, "SCALARS %s double 1\nLOOKUP_TABLE default\n", tn[q]);
-          for (std::size_t c = 0; c < nc; c++) fprintf(fp, "%.8g\n", (*tf[q])[c]);
+          for (std::size_t c = 0; c < nc; c++) fprintf(fp, "%.8g\n", field(nf + q, c));
         }
       }
       fprintf(fp, "VECTORS velocity double\n");
       for (std::size_t c = 0; c < nc; c++) fprintf(fp, "%.8g %.8g %.8g\n", field(1, c), field(2, c), field(3, c));
       fclose(fp);
     };
-    write(fmt::format("{}.{}.vtk", vtk_prefix, step), false);
-    write(fmt::format("{}.avg.{}.vtk", vtk_prefix, step), true);
+    write(fmt::format("{}.{}.vtk", vtk_prefix, step), gnow, false);
+    write(fmt::format("{}.avg.{}.vtk", vtk_prefix, step), gavg, true);
   }
-  vtk_sum.assign(nf * nc, 0.0);
+  vtk_sum.assign(std::size_t(nf) * no, 0.0);
   vtk_nsum = 0;
 }

@@ -15,10 +15,12 @@ FixStyle(fluidbed/cfd,FixFluidbedCFD);
 #include "fix.h"
 
 #include "drag/drag_law.h"
+#include "fluid/block.h"
 #include "fluid/fluid_solver.h"
 #include "fluid/turbulence_k_epsilon.h"
 #include "fluid/void_fraction_mapping.h"
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,6 +66,11 @@ class FixFluidbedCFD : public Fix {
 
  private:
   fluidbed::fluid::Grid grid;
+  // this rank's block of the decomposed grid, all ranks' owned boxes, the halo exchange
+  fluidbed::fluid::Block block;
+  std::vector<fluidbed::fluid::CellBox> boxes;
+  std::shared_ptr<fluidbed::fluid::HaloExchange> halo;
+  int halo_user;  // 0: automatic halo width; > 0: the user's width in cells
   fluidbed::fluid::FluidParams params;
   fluidbed::fluid::MappingParams mapping;
   std::unique_ptr<fluidbed::fluid::FluidSolver> solver;
@@ -85,11 +92,14 @@ class FixFluidbedCFD : public Fix {
   double fluid_reaction[3];    // force of the particles' drag on the fluid, sum over cells [N]
   int warned_cfl, warned_visc;
 
-  // per-cell deposited fields (replicated on all ranks)
-  std::vector<double> solids;          // solids volume per cell
-  std::vector<double> species_phi;     // [s * ncells + c] species volume fraction
-  std::vector<double> species_invdv;   // [s * ncells + c] sum V_i / d_v,i / V_c
-  std::vector<double> species_invdp;   // [s * ncells + c] sum V_i / d_p,i / V_c
+  // per-cell deposited fields on this rank's ext box (owned cells and ghosts)
+  std::vector<double> solids;                      // solids volume per cell
+  std::vector<std::vector<double>> species_phi;    // [s][c] species volume fraction
+  std::vector<std::vector<double>> species_invdv;  // [s][c] sum V_i / d_v,i / V_c
+  std::vector<std::vector<double>> species_invdp;  // [s][c] sum V_i / d_p,i / V_c
+  // replicated outputs, refreshed (collectively) after every deposit and fluid step
+  std::vector<double> profiles;  // per layer: mean eps, mean p_d, mean eps u_z
+  double out_dp_dyn, out_bed_eps;
   // per-local-atom cached mapping weights (from the last deposit)
   std::vector<int> woff;
   std::vector<fluidbed::fluid::CellWeight> wlist;
@@ -100,12 +110,19 @@ class FixFluidbedCFD : public Fix {
   int vtk_every;
   std::string vtk_prefix;
   int vtk_nsum;
-  std::vector<double> vtk_sum;  // running sums for the time-averaged file
+  std::vector<double> vtk_sum;  // running sums for the time-averaged file (owned cells, field-major)
+
+  // decomposition: the owned box of this rank's subdomain, the halo width the particles need
+  fluidbed::fluid::CellBox owned_box() const;
+  std::array<int, 3> halo_width();
+  void decompose(bool keep_state);
+  std::vector<double> gather_global(const std::vector<double> &packed, int nfields, bool all);
+  std::vector<double> state_global(bool all);
+  void load_state_global(const double *state, bool have_old_flux);
 
   void map_atom(int i, const double *x, std::vector<fluidbed::fluid::CellWeight> &out);
-  void allreduce(std::vector<double> &v);
+  void update_outputs();
   void write_vtk(bigint step);
-  double bed_voidage() const;
 };
 
 }    // namespace LAMMPS_NS

@@ -31,7 +31,7 @@ TEST(FluidSolver, DarcyFlowThroughUniformPorousMedium)
   // 0.4 porosity everywhere, fixed particles (S = 0), constant beta; periodic x/y so the flow is plug flow.
   auto s = make({2, 2, 20}, {0.01, 0.01, 0.1}, {true, true, false});
   const double V = s.grid().cell_volume(), eps = 0.4, beta = 5.0e5, U0 = 0.002;
-  std::vector<double> solids(s.grid().ncells(), (1 - eps) * V);
+  std::vector<double> solids(s.block().size(), (1 - eps) * V);
   s.set_solids_volume(solids);
   s.set_solids_volume(solids);
   std::fill(s.beta.begin(), s.beta.end(), beta);
@@ -42,9 +42,11 @@ TEST(FluidSolver, DarcyFlowThroughUniformPorousMedium)
   // eps dp A = rho U0^2 A (1/eps - 1)
   const double accel = 1000.0 * U0 * U0 * (1 / eps - 1) / eps;
   EXPECT_NEAR(s.inlet_dynamic_pressure(), dpdz * 0.1 + accel, 1e-9 * dpdz * 0.1);
-  for (std::size_t c = 0; c < s.grid().ncells(); c++) {
+  for (std::size_t c : s.block().owned_cells()) {
+    int ijk[3];
+    s.block().coords(c, ijk);
     EXPECT_NEAR(s.u[2][c], U0 / eps, 1e-10);
-    if (c >= 2 * 4) {
+    if (ijk[2] >= 2) {
       EXPECT_NEAR(s.gradp[2][c], -dpdz, 1e-8 * dpdz);  // above the two inlet layers
     }
   }
@@ -68,7 +70,7 @@ TEST(FluidSolver, PlanePoiseuilleBetweenWalls)
   for (int i = 0; i < nx; i++) {
     const double x = s.grid().centre(0, i);
     const double exact = 6 * U0 * x * (W - x) / (W * W);
-    EXPECT_NEAR(s.u[2][s.grid().index(i, 0, k)], exact, 0.01 * 1.5 * U0) << "cell " << i;
+    EXPECT_NEAR(s.u[2][s.cell(i, 0, k)], exact, 0.01 * 1.5 * U0) << "cell " << i;
   }
   EXPECT_NEAR(r.outflow, r.inflow, 1e-9 * r.inflow);
 }
@@ -79,19 +81,18 @@ TEST(FluidSolver, ContinuityWithChangingPorosity)
   // and outflow = inflow - d/dt(total fluid volume).
   auto s = make({4, 1, 16}, {0.02, 0.005, 0.08}, {false, true, false});
   const double V = s.grid().cell_volume();
-  std::vector<double> solids(s.grid().ncells());
+  std::vector<double> solids(s.block().size());
   double prev_fluid = 0.0;
   for (int n = 0; n < 50; n++) {
     for (int k = 0; k < 16; k++)
       for (int i = 0; i < 4; i++) {
         const double z = s.grid().centre(2, k), zc = 0.02 + 0.0005 * n;
-        solids[s.grid().index(i, 0, k)] = V * 0.5 * std::exp(-std::pow((z - zc) / 0.01, 2)) * (1 + 0.1 * i);
+        solids[s.cell(i, 0, k)] = V * 0.5 * std::exp(-std::pow((z - zc) / 0.01, 2)) * (1 + 0.1 * i);
       }
     s.set_solids_volume(solids);
     std::fill(s.beta.begin(), s.beta.end(), 1e4);
     auto r = s.step(1e-3, 0.005);
-    double fluid = 0.0;
-    for (double e : s.eps) fluid += e * V;
+    const double fluid = s.total(s.eps) * V;
     EXPECT_LT(r.continuity, 1e-10);
     if (n > 0) {
       EXPECT_NEAR(r.inflow - r.outflow, (fluid - prev_fluid) / 1e-3, 1e-9);

@@ -22,7 +22,7 @@ TEST(KEpsilon, PlaneChannelSkinFrictionMatchesDean)
   KEpsilonParams kp;
   kp.inlet_intensity = 0.05;
   kp.inlet_length = 0.07 * W;
-  KEpsilon ke(s.grid(), kp);
+  KEpsilon ke(s.block(), kp);
   ke.initialise(U);
   const double dt = 5e-4;
   for (int n = 0; n < 5000; n++) {
@@ -37,13 +37,13 @@ TEST(KEpsilon, PlaneChannelSkinFrictionMatchesDean)
   const double re = U * W / (mu / rho);
   const double dean = 0.073 * std::pow(re, -0.25);
   std::printf("channel Re %.0f: C_f = %.5f, Dean %.5f (%.1f%%), centre/bulk velocity %.3f\n", re, cf, dean,
-              100 * (cf / dean - 1), s.u[2][s.grid().index(4, 0, 70)] / U);
+              100 * (cf / dean - 1), s.u[2][s.cell(4, 0, 70)] / U);
   EXPECT_NEAR(cf, dean, 0.12 * dean);
   // turbulent: the eddy viscosity in the core is much larger than the molecular one
-  EXPECT_GT(ke.mut[s.grid().index(4, 0, 70)], 10 * mu);
+  EXPECT_GT(ke.mut[s.cell(4, 0, 70)], 10 * mu);
   // the mean velocity profile is flatter than the laminar parabola (centre/bulk < 1.5; Dean: ~1.15)
-  EXPECT_LT(s.u[2][s.grid().index(4, 0, 70)] / U, 1.3);
-  EXPECT_GT(s.u[2][s.grid().index(4, 0, 70)] / U, 1.0);
+  EXPECT_LT(s.u[2][s.cell(4, 0, 70)] / U, 1.3);
+  EXPECT_GT(s.u[2][s.cell(4, 0, 70)] / U, 1.0);
 }
 
 TEST(KEpsilon, BadInputIsRejected)

@@ -22,8 +22,19 @@
 //      the cell pressure gradient handed to the particles is the mean of the two face gradients.
 // Boundaries: z-lo inlet with uniform superficial velocity U0; z-hi outlet at p_d = 0 (zero-gradient velocity);
 // non-periodic x, y faces are no-slip walls; periodic x, y wrap.
+//
+// Parallel: the solver works on one Block of the grid (block.h): the cells this rank owns plus a halo of
+// ghost cells. Every field is stored on the block's ext box; the owned cells are computed, the ghosts are
+// filled by forward exchanges before a stencil reads them. Face fluxes are stored per cell as the flux
+// through the cell's + face along each direction (the - face is the + face of the neighbour, a ghost at the
+// block edge). The pressure system is solved by a distributed preconditioned conjugate gradient: one
+// narrow ghost exchange per iteration for the matrix-vector product, one reduction of two dot products,
+// and a block-Jacobi preconditioner whose blocks are the incomplete Cholesky factors (Eigen) of each
+// rank's owned rows (on one rank: the incomplete Cholesky factor of the whole matrix). The iteration count
+// therefore depends on the number of ranks; the converged solution does not, to the solver tolerance.
 #pragma once
 
+#include "block.h"
 #include "grid.h"
 
 #include <array>
@@ -57,63 +68,74 @@ struct StepReport {
 
 class FluidSolver {
  public:
+  // one rank owning the whole grid (halo 1, local exchange)
   FluidSolver(const Grid &g, const FluidParams &p);
+  // one block of a decomposed grid; halo exchanges and reductions through `halo` (shared by the caller)
+  FluidSolver(const Block &b, const FluidParams &p, std::shared_ptr<HaloExchange> halo);
 
-  const Grid &grid() const { return g_; }
+  const Grid &grid() const { return blk_.grid(); }
+  const Block &block() const { return blk_; }
+  HaloExchange &halo() const { return *halo_; }
   const FluidParams &params() const { return par_; }
+  // local index of the owned or ghost cell with global coordinates (i, j, k)
+  std::size_t cell(int i, int j, int k) const { return blk_.local(i, j, k); }
 
-  // Set the porosity of the new time level from the solids volume per cell [m^3]; applies the floor.
-  // Returns the number of cells where the floor was active. The previous level becomes eps_old.
+  // Set the porosity of the new time level from the solids volume per cell [m^3] (a field on the ext box;
+  // its owned cells are read); applies the floor and fills the ghosts. Returns the number of owned cells
+  // where the floor was active. The previous level becomes eps_old.
   int set_solids_volume(const std::vector<double> &solids_volume);
-  // Momentum-exchange fields for the next step: beta [kg/(m^3 s)], S [N/m^3] per cell (see header comment).
+  // Momentum-exchange fields for the next step (owned cells): beta [kg/(m^3 s)], S [N/m^3] per cell
   std::vector<double> beta;
   std::array<std::vector<double>, 3> source;
   // Turbulence (optional, set by a turbulence model; zero for laminar flow): turbulent viscosity per cell
   // [Pa s], and per cell the effective viscosity of its wall faces from a wall function (0: mu + mu_t)
   std::vector<double> mu_t, mu_wall;
 
-  // Advance the fluid by dt with inlet superficial velocity U0. Throws std::runtime_error on NaN/divergence.
+  // Advance the fluid by dt with inlet superficial velocity U0 (collective). Throws std::runtime_error on
+  // NaN/divergence, on every rank.
   StepReport step(double dt, double U0);
 
-  // state (public for output, restart and tests)
+  // state (public for output, restart and tests), fields on the ext box; after step() the ghosts of eps, u,
+  // p and gradp are current over the whole halo
   std::vector<double> eps, eps_old;          // porosity, new and previous level
   std::array<std::vector<double>, 3> u;      // interstitial cell velocity [m/s]
   std::vector<double> p;                      // dynamic pressure p_d [Pa]
   std::array<std::vector<double>, 3> gradp;   // cell gradient of p_d [Pa/m]
-  std::array<std::vector<double>, 3> flux;    // face volume fluxes in +d [m^3/s]; (n_d + 1) faces along d
+  std::array<std::vector<double>, 3> flux;    // volume flux through the cell's + face along d [m^3/s]
 
-  std::size_t face_index(int d, int i, int j, int k) const
-  {
-    const std::size_t nx = g_.n[0] + (d == 0), ny = g_.n[1] + (d == 1);
-    return std::size_t(i) + nx * (std::size_t(j) + ny * std::size_t(k));
-  }
-  std::size_t nfaces(int d) const
-  {
-    return std::size_t(g_.n[0] + (d == 0)) * (g_.n[1] + (d == 1)) * (g_.n[2] + (d == 2));
-  }
-
+  // Collective diagnostics.
   // Dynamic pressure at the inlet plane, area-averaged [Pa] (extrapolated from the bottom cells with the
   // inlet face gradient). The total pressure drop is this plus rho g H.
   double inlet_dynamic_pressure() const;
   // Mean of p_d over the cells of layer k [Pa].
   double layer_pressure(int k) const;
-  // Serialise the fluid state (restart); deserialise checks the grid matches.
-  std::vector<double> pack_state() const;
-  void unpack_state(const std::vector<double> &buf);
+  // Per layer k: mean porosity, mean p_d, mean superficial velocity eps u_z (3 nz values, layer-major)
+  std::vector<double> layer_profiles() const;
+  // Sum of f over the owned cells of all ranks.
+  double total(const std::vector<double> &f) const;
+
+  // Restart: the state fields in a fixed order; with pack_owned each rank packs its owned cells
+  // (field-major, owned-box order) and with unpack_global each rank fills its ext box from whole-grid
+  // fields (field-major, global order), so a restart may use another decomposition.
+  static constexpr int kStateFields = 13;
+  void pack_owned(std::vector<double> &out) const;
+  void unpack_global(const double *global, bool have_old_flux);
+  bool have_old_flux() const { return have_old_flux_; }
 
  private:
-  Grid g_;
+  Block blk_;
   FluidParams par_;
-  std::vector<double> inlet_grad_;  // face gradient of p_d at the inlet faces (per bottom cell)
+  std::shared_ptr<HaloExchange> halo_;
+  std::vector<double> inlet_grad_;  // face gradient of p_d at the inlet face (bottom cells)
   bool have_old_flux_ = false;
-  // the pressure matrix and its solvers, kept between steps: the sparsity pattern never changes, so its
-  // analysis (the fill-reducing ordering of the incomplete Cholesky factor) is done once
-  std::vector<std::vector<double> *> state_fields();
+  std::vector<const std::vector<double> *> state_fields() const;
+  // the pressure matrix and its preconditioner, kept between steps: the sparsity pattern never changes, so
+  // its analysis (the fill-reducing ordering of the incomplete Cholesky factor) is done once
   struct PressureSolverCache;
   std::shared_ptr<PressureSolverCache> pcache_;
 
-  void solve_pressure(const std::vector<double> &coef_x, const std::vector<double> &coef_y,
-                      const std::vector<double> &coef_z, const std::vector<double> &coef_out,
+  void init_fields();
+  void solve_pressure(const std::array<std::vector<double>, 3> &coef, const std::vector<double> &coef_out,
                       const std::vector<double> &b, StepReport &rep);
 };
 

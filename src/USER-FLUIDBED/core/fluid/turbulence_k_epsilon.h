@@ -29,18 +29,21 @@ struct KEpsilonParams {
 
 class KEpsilon {
  public:
+  // on the whole grid (one rank), or on the block of the fluid solver it will follow
   KEpsilon(const Grid &g, const KEpsilonParams &p);
+  KEpsilon(const Block &b, const KEpsilonParams &p);
   // initialise k and e uniformly from the inlet conditions for a velocity scale U
   void initialise(double U);
   // advance k and e by dt with the fluid's current velocity, porosity and fluxes; then update the
-  // solver's turbulent viscosity (s.mu_t) and wall viscosity (s.mu_wall) fields
+  // solver's turbulent viscosity (s.mu_t) and wall viscosity (s.mu_wall) fields (collective)
   void step(FluidSolver &s, double dt, double U0);
 
+  // fields on the ext box of the block (owned cells and ghosts)
   std::vector<double> k, e, mut;
   const KEpsilonParams &params() const { return par_; }
 
  private:
-  Grid g_;
+  Block blk_;
   KEpsilonParams par_;
 };
 
