@@ -82,6 +82,8 @@ CASES = [
      "fix d all fluidbed/drag c difelice\nrun 0\n", "inlet variable nope does not exist"),
     ("cfd_particle_outside_grid", SPHERES + "fix c all fluidbed/cfd 2 2 4 density 1000 viscosity 1e-3 "
      "bounds 0.6 1 0 1 0 1\nfix d all fluidbed/drag c difelice\nrun 0\n", "is outside the fluid grid"),
+    ("cfd_halo_zero", SPHERES + "fix c all fluidbed/cfd 2 2 4 density 1000 viscosity 1e-3 halo 0\n",
+     "halo 0 must be auto or >= 1 cells"),
     ("drag_unknown_law", SPHERES + "fix c all fluidbed/cfd 2 2 4 density 1000 viscosity 1e-3\n"
      "fix d all fluidbed/drag c nosuchlaw\n", "unknown drag law 'nosuchlaw'"),
     ("drag_cello_not_shipped", SPHERES + "fix c all fluidbed/cfd 2 2 4 density 1000 viscosity 1e-3\n"
