@@ -142,6 +142,22 @@ FixFluidbedCFD::FixFluidbedCFD(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix fluidbed/cfd: solver tol {} must be in (0,1)", arg[iarg + 2]);
       if (params.maxiter < 1) error->all(FLERR, "Fix fluidbed/cfd: solver maxiter {} must be >= 1", arg[iarg + 4]);
       iarg += 5;
+      while (iarg < narg && (strcmp(arg[iarg], "precond") == 0 || strcmp(arg[iarg], "deflation") == 0)) {
+        need(1);
+        if (strcmp(arg[iarg], "precond") == 0) {
+          const std::string pc = arg[iarg + 1];
+          if (pc == "auto") params.precond = fl::Preconditioner::Auto;
+          else if (pc == "cholesky") params.precond = fl::Preconditioner::Cholesky;
+          else if (pc == "ic") params.precond = fl::Preconditioner::IncompleteCholesky;
+          else if (pc == "jacobi") params.precond = fl::Preconditioner::Jacobi;
+          else error->all(FLERR, "Fix fluidbed/cfd: solver precond {} is unknown (auto, cholesky, ic or jacobi)", pc);
+        } else {
+          params.deflation = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+          if (params.deflation < 0)
+            error->all(FLERR, "Fix fluidbed/cfd: solver deflation {} must be >= 0", arg[iarg + 1]);
+        }
+        iarg += 2;
+      }
     } else if (kw == "vtk") {
       need(2);
       vtk_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
@@ -325,7 +341,7 @@ std::array<int, 3> FixFluidbedCFD::halo_width()
 void FixFluidbedCFD::decompose(bool keep_state)
 {
   const fl::CellBox mine = owned_box();
-  const std::array<int, 3> hw = halo_width();
+  const std::array<int, 3> hwant = halo_width();
   std::vector<int> mybox = {mine.lo[0], mine.lo[1], mine.lo[2], mine.hi[0], mine.hi[1], mine.hi[2]};
   std::vector<int> all(6 * std::size_t(comm->nprocs));
   MPI_Allgather(mybox.data(), 6, MPI_INT, all.data(), 6, MPI_INT, world);
@@ -335,6 +351,14 @@ void FixFluidbedCFD::decompose(bool keep_state)
       nb[r].lo[d] = all[6 * r + d];
       nb[r].hi[d] = all[6 * r + 3 + d];
     }
+  // a direction in which no rank is cut (every box spans the grid) needs only the stencils' one ghost
+  // layer: periodic particle images map to owned cells, cells beyond walls are never mapped to
+  std::array<int, 3> hw = hwant;
+  for (int d = 0; d < 3; d++) {
+    bool uncut = true;
+    for (const fl::CellBox &b : nb) uncut = uncut && b.lo[d] == 0 && b.hi[d] == grid.n[d];
+    if (uncut) hw[d] = 1;
+  }
   if (solver && nb == boxes && hw == block.halo()) return;  // unchanged
 
   // keep the fluid state across a new decomposition: through the whole-grid (restart) layout
@@ -455,7 +479,10 @@ void FixFluidbedCFD::deposit_particles(FixFluidbedDrag *d)
   nspecies = drag->nspecies();
   const int ns = nspecies;
   solids.assign(nc, 0.0);
-  for (auto *v : {&species_phi, &species_invdv, &species_invdp}) v->assign(ns, std::vector<double>(nc, 0.0));
+  for (auto *v : {&species_phi, &species_invdv, &species_invdp}) {
+    v->resize(ns);
+    for (auto &f : *v) f.assign(nc, 0.0);
+  }
   const int nlocal = atom->nlocal;
   double **x = atom->x;
   woff.assign(nlocal + 1, 0);

@@ -24,6 +24,7 @@ class FluidbedMpiHalo : public fluidbed::fluid::HaloExchange {
   void sum(double *v, int n) override;
   void max(double *v, int n) override;
   int nranks() const override { return nranks_; }
+  int rank() const override { return me_; }
 
  protected:
   void transfer(const fluidbed::fluid::HaloPattern &pat, const std::vector<std::vector<double> *> &fields,

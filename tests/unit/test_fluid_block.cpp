@@ -208,3 +208,52 @@ TEST(FluidBlock, SolverOnAnOffsetBlockMatchesTheWholeGrid)
           EXPECT_NEAR(a.p[a.cell(i, j, k)], b.p[b.cell(i, j, k)], 1e-9);
         }
 }
+
+TEST(FluidBlock, EveryPreconditionerAndDeflationGiveTheSameFluid)
+{
+  // a porous column with a porosity jump (a bed under a freeboard), walls in x: the pressure system has
+  // coefficients that jump by orders of magnitude. Exact (Cholesky) blocks, incomplete Cholesky and
+  // Jacobi, each with and without deflation, reach the same solution to the solver tolerance; with
+  // deflation the iterative preconditioners need fewer iterations.
+  Grid g({6, 1, 60}, {0, 0, 0}, {0.03, 0.005, 0.3}, {false, true, false});
+  struct Variant {
+    Preconditioner pc;
+    int deflation;
+  };
+  const Variant variants[] = {{Preconditioner::Cholesky, 0}, {Preconditioner::IncompleteCholesky, 0},
+                              {Preconditioner::IncompleteCholesky, 16}, {Preconditioner::Jacobi, 0},
+                              {Preconditioner::Jacobi, 16}};
+  std::vector<std::vector<double>> pressure;
+  std::vector<int> iterations;
+  for (const Variant &v : variants) {
+    FluidParams p;
+    p.tol = 1e-12;
+    p.precond = v.pc;
+    p.deflation = v.deflation;
+    FluidSolver s(g, p);
+    std::vector<double> solids(s.block().size(), 0.0);
+    for (int k = 0; k < 25; k++)
+      for (int i = 0; i < 6; i++) solids[s.cell(i, 0, k)] = 0.6 * g.cell_volume() * (1.0 - 0.02 * i);
+    s.set_solids_volume(solids);
+    for (int k = 0; k < 25; k++)
+      for (int i = 0; i < 6; i++) s.beta[s.cell(i, 0, k)] = 3e6;
+    StepReport r;
+    for (int n = 0; n < 3; n++) r = s.step(1e-3, 0.003);
+    EXPECT_TRUE(r.converged);
+    iterations.push_back(r.iterations);
+    std::vector<double> pr;
+    for (std::size_t c : s.block().owned_cells()) pr.push_back(s.p[c]);
+    pressure.push_back(pr);
+  }
+  double pmax = 0.0;
+  for (double v : pressure[0]) pmax = std::max(pmax, std::fabs(v));
+  ASSERT_GT(pmax, 1.0);
+  for (std::size_t k = 1; k < pressure.size(); k++)
+    for (std::size_t c = 0; c < pressure[0].size(); c++)
+      EXPECT_NEAR(pressure[k][c], pressure[0][c], 1e-9 * pmax) << "variant " << k << " cell " << c;
+  EXPECT_LE(iterations[0], 1);               // exact blocks on one rank
+  EXPECT_LT(iterations[2], iterations[1]);   // deflation helps incomplete Cholesky
+  EXPECT_LT(iterations[4], iterations[3]);   // and Jacobi
+  std::printf("iterations: cholesky %d, ic %d, ic+deflation %d, jacobi %d, jacobi+deflation %d\n", iterations[0],
+              iterations[1], iterations[2], iterations[3], iterations[4]);
+}

@@ -12,7 +12,8 @@ block-Jacobi preconditioner):
   * every cell of the VTK fields (porosity, pressure, velocity, solids fraction) after the first
     coupling step agrees with 1 rank to 1e-9 of the field's range, and the thermo outputs (pressure
     drops, bed voidage, outflow/inflow, drag reaction, drag totals) to 1e-9 relative;
-  * the number of CG iterations is reported for each layout (it may differ: preconditioner blocks);
+  * the number of CG iterations is reported for each layout (it may differ: preconditioner blocks), and
+    the deflated CG needs fewer iterations than block Jacobi alone (incomplete Cholesky blocks);
   * a change of decomposition between two runs (balance shift z) keeps the fluid state: the second run
     matches the 1-rank continuous run to 1e-8;
   * a user halo too narrow for the mapping stops with an error naming the halo keyword;
@@ -43,7 +44,7 @@ fix wz all wall/gran granular ${{contact}} zplane 0 NULL
 neighbor 0.0004 bin
 neigh_modify delay 0 every 1 check yes
 fix cfd all fluidbed/cfd 8 {ny} 30 density 1000 viscosity 1.0e-3 inlet 0.05 every 20 mapping {mapping} &
-    solver tol 1e-13 maxiter 20000 vtk 20 {vtk}
+    solver tol 1e-13 maxiter 20000 {solver} vtk 20 {vtk}
 fix drag all fluidbed/drag cfd difelice
 fix grav all gravity 9.81 vector 0 0 -1
 fix integ all nve/sphere
@@ -86,10 +87,11 @@ def read_vtk(path):
     return fields
 
 
-def deck(name, procs, mapping="divided", ny=4, body="run 20", restart_in=None):
+def deck(name, procs, mapping="divided", ny=4, body="run 20", restart_in=None, solver=""):
     ly = "0.012" if ny > 1 else "0.0024"
     create = ("read_restart %s" % restart_in) if restart_in else CREATE.format(ly=ly)
-    text = SETUP.format(procs=procs, create=create, ny=ny, mapping=mapping, vtk="vtk." + name, body=body)
+    text = SETUP.format(procs=procs, create=create, ny=ny, mapping=mapping, vtk="vtk." + name, body=body,
+                        solver=solver)
     np = 1
     for p in procs.split():
         np *= int(p)
@@ -126,6 +128,8 @@ def compare_thermo(a, b, what, rtol=1e-9):
 # ---- first coupling step on several layouts (1 rank as the reference)
 cases = [
     ("x2", "2 1 1", "divided", 4),
+    ("x2_ic_nodefl", "2 1 1", "divided", 4, "precond ic deflation 0"),
+    ("x2_ic", "2 1 1", "divided", 4, "precond ic"),
     ("z2", "1 1 2", "divided", 4),
     ("x2z2", "2 1 2", "divided", 4),
     ("kernel_x2z2", "2 1 2", "kernel 0.003", 4),
@@ -134,17 +138,24 @@ cases = [
     ("thin_x2y2", "2 2 1", "kernel 0.003", 1),
 ]
 refs = {}
-for name, procs, mapping, ny in cases:
+iters = {}
+for case in cases:
+    name, procs, mapping, ny = case[:4]
+    solver = case[4] if len(case) > 4 else ""
     key = (mapping, ny)
     if key not in refs:
         refname = "ref_%s_ny%d" % (mapping.split()[0], ny)
         refs[key] = (refname, run(refname, "1 1 1", mapping=mapping, ny=ny)[0])
     refname, ref = refs[key]
-    th, _ = run(name, procs, mapping=mapping, ny=ny)
+    th, _ = run(name, procs, mapping=mapping, ny=ny, solver=solver)
+    iters[name] = th["f_cfd[6]"][-1]
     checks.true(th["Step"][-1] == 20, "%s (%s): reached the first coupling step" % (name, procs))
     compare_thermo(th, ref, "%s vs 1 rank" % name)
     compare_fields("vtk.%s.20.vtk" % name, "vtk.%s.20.vtk" % refname, "%s vs 1 rank" % name)
     print("  %-12s processors %s: CG iterations %d (1 rank: %d)" % (name, procs, th["f_cfd[6]"][-1], ref["f_cfd[6]"][-1]))
+
+checks.true(iters["x2_ic"] < iters["x2_ic_nodefl"],
+            "deflation reduces the CG iterations on 2 ranks (ic: %d with, %d without)" % (iters["x2_ic"], iters["x2_ic_nodefl"]))
 
 # ---- a new decomposition between two runs keeps the fluid state
 body_cont = "run 20\nrun 20"

@@ -124,6 +124,7 @@ class HaloExchange {
     return v;
   }
   virtual int nranks() const = 0;
+  virtual int rank() const = 0;
 
  protected:
   HaloPattern narrow_, wide_;
@@ -142,6 +143,7 @@ class LocalHaloExchange : public HaloExchange {
   void sum(double *, int) override {}
   void max(double *, int) override {}
   int nranks() const override { return 1; }
+  int rank() const override { return 0; }
 
  protected:
   void transfer(const HaloPattern &pat, const std::vector<std::vector<double> *> &fields, bool reverse) override;

@@ -4,6 +4,8 @@
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
@@ -38,10 +40,21 @@ struct FluidSolver::PressureSolverCache {
     double coef;
   };
   std::vector<Remote> remote;  // couplings to cells owned by other ranks
-  Eigen::IncompleteCholesky<double> ic;
+  Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>> ic;
+  Eigen::SimplicialLDLT<Matrix, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
   Eigen::VectorXd diag;
   std::vector<double> ghost_work;  // ext-box vector for the matrix-vector product
   bool analysed = false;
+  // deflation: coarse index of every ext cell (-1: none), rows of A W, E = W^T A W and its factor
+  int ncoarse = 0;
+  std::vector<int> group;
+  struct Entry {
+    int row, col;
+    double value;
+  };
+  std::vector<Entry> aw;
+  Eigen::MatrixXd E;
+  Eigen::LLT<Eigen::MatrixXd> coarse;
 };
 
 FluidSolver::FluidSolver(const Grid &g, const FluidParams &p) :
@@ -111,10 +124,14 @@ StepReport FluidSolver::step(double dt, double U0)
   hx.forward({&beta, &mu_t});
 
   // ---- 1. predictor u* and D = eps/a, a = rho eps/dt + beta
-  std::array<std::vector<double>, 3> us, E;  // u*, and the explicit force density (sources, convection, viscous)
-  for (auto &v : us) v.assign(nc, 0.0);
-  for (auto &v : E) v.assign(nc, 0.0);
-  std::vector<double> a(nc, 0.0), D(nc, 0.0);
+  // u*, the explicit force density (sources, convection, viscous), a and D
+  std::array<std::vector<double>, 3> &us = us_, &E = E_;
+  std::vector<double> &a = a_, &D = D_;
+  if (a.size() != nc) {
+    for (auto *v : {&us[0], &us[1], &us[2], &E[0], &E[1], &E[2], &coef_[0], &coef_[1], &coef_[2], &Fstar_[0],
+                    &Fstar_[1], &Fstar_[2], &a_, &D_, &coef_out_, &b_})
+      v->assign(nc, 0.0);
+  }
   for (std::size_t c : owned) {
     int ijk[3];
     blk_.coords(c, ijk);
@@ -161,12 +178,8 @@ StepReport FluidSolver::step(double dt, double U0)
   hx.forward({&E[0], &E[1], &E[2]});
 
   // ---- 2. face coefficients and pressure-free fluxes of the + faces from the face momentum balance
-  std::array<std::vector<double>, 3> coef, Fstar;
-  for (int d = 0; d < 3; d++) {
-    coef[d].assign(nc, 0.0);
-    Fstar[d].assign(nc, 0.0);
-  }
-  std::vector<double> coef_out(nc, 0.0), b(nc, 0.0);
+  std::array<std::vector<double>, 3> &coef = coef_, &Fstar = Fstar_;
+  std::vector<double> &coef_out = coef_out_, &b = b_;
   for (std::size_t c : owned) {
     int ijk[3];
     blk_.coords(c, ijk);
@@ -293,8 +306,8 @@ void FluidSolver::solve_pressure(const std::array<std::vector<double>, 3> &coef,
                                  const std::vector<double> &bfield, StepReport &rep)
 {
   // The symmetric positive definite system (A p)_c = sum_f coef_f (p_c - p_nb) + coef_out p_c (7-point
-  // stencil) of the owned rows, solved by preconditioned conjugate gradients warm-started from the
-  // previous pressure (see fluid_solver.h for the parallel design).
+  // stencil) of the owned rows, solved by deflated, preconditioned conjugate gradients warm-started from
+  // the previous pressure (see fluid_solver.h for the parallel design).
   const Grid &g = grid();
   const std::vector<std::size_t> &owned = blk_.owned_cells();
   const int n = int(owned.size());
@@ -315,16 +328,46 @@ void FluidSolver::solve_pressure(const std::array<std::vector<double>, 3> &coef,
     }
     pc.A.resize(n, n);
     pc.ghost_work.assign(blk_.size(), 0.0);
+    // coarse space: slabs of z-layers of every rank's block, numbered rank by rank
+    const int nr = hx.nranks();
+    Preconditioner kind0 = par_.precond;
+    if (kind0 == Preconditioner::Auto)
+      kind0 = std::size_t(n) <= kAutoCholeskyCells ? Preconditioner::Cholesky : Preconditioner::IncompleteCholesky;
+    const bool exact = nr == 1 && kind0 == Preconditioner::Cholesky;
+    const int per_rank =
+        (par_.deflation <= 0 || exact) ? 0 : std::max(1, std::min(par_.deflation, kMaxCoarse / nr));
+    const int nzo = blk_.owned().hi[2] - blk_.owned().lo[2];
+    const int myslabs = n > 0 ? std::min(per_rank, nzo) : 0;
+    std::vector<double> counts(nr, 0.0);
+    counts[hx.rank()] = myslabs;
+    hx.sum(counts.data(), nr);
+    int offset = 0;
+    for (int r = 0; r < hx.rank(); r++) offset += int(counts[r]);
+    pc.ncoarse = 0;
+    for (int r = 0; r < nr; r++) pc.ncoarse += int(counts[r]);
+    std::vector<double> gid(blk_.size(), -1.0);
+    for (int m = 0; m < n && myslabs > 0; m++) {
+      int ijk[3];
+      blk_.coords(owned[m], ijk);
+      gid[owned[m]] = offset + (long(ijk[2] - blk_.owned().lo[2]) * myslabs) / nzo;
+    }
+    hx.forward({&gid});
+    pc.group.assign(blk_.size(), -1);
+    for (std::size_t c = 0; c < blk_.size(); c++) pc.group[c] = int(gid[c]);
   }
   PressureSolverCache &pc = *pcache_;
+  const int K = pc.ncoarse;
   pc.triplets.clear();
   pc.remote.clear();
   pc.diag.resize(n);
+  pc.aw.clear();          // rows of A W: (row, coarse index, value)
+  pc.E.setZero(K, K);     // W^T A W, this rank's rows
   for (int m = 0; m < n; m++) {
     const std::size_t c = owned[m];
     int ijk[3];
     blk_.coords(c, ijk);
     double diag = (ijk[2] == g.n[2] - 1) ? cout[c] : 0.0;
+    const int gc = K ? pc.group[c] : -1;
     for (int d = 0; d < 3; d++)
       for (int s = -1; s <= 1; s += 2) {
         if (side_of(g, d, s, ijk[d]) != Side::Interior) continue;
@@ -332,16 +375,31 @@ void FluidSolver::solve_pressure(const std::array<std::vector<double>, 3> &coef,
         const double cf = s > 0 ? coef[d][c] : coef[d][nb];
         diag += cf;
         const int col = pc.column[nb];
-        if (col == m) diag -= cf;  // a single periodic cell is its own neighbour: no coupling
-        else if (col >= 0) pc.triplets.emplace_back(m, col, -cf);
+        if (col == m) {
+          diag -= cf;  // a single periodic cell is its own neighbour: no coupling
+          continue;
+        }
+        if (col >= 0) pc.triplets.emplace_back(m, col, -cf);
         else pc.remote.push_back({m, nb, cf});
+        if (K) {
+          pc.aw.push_back({m, pc.group[nb], -cf});
+          pc.E(gc, pc.group[nb]) -= cf;
+        }
       }
     pc.triplets.emplace_back(m, m, diag);
     pc.diag[m] = diag;
+    if (K) {
+      pc.aw.push_back({m, gc, diag});
+      pc.E(gc, gc) += diag;
+    }
   }
   pc.A.setFromTriplets(pc.triplets.begin(), pc.triplets.end());
   const bool distributed = hx.nranks() > 1;
-  const bool use_ic = par_.precond == Preconditioner::IncompleteCholesky && n > 0;
+  Preconditioner kind = par_.precond;
+  if (kind == Preconditioner::Auto)
+    kind = std::size_t(n) <= kAutoCholeskyCells ? Preconditioner::Cholesky : Preconditioner::IncompleteCholesky;
+  const bool use_ic = kind == Preconditioner::IncompleteCholesky && n > 0;
+  const bool use_ldlt = kind == Preconditioner::Cholesky && n > 0;
   double bad = 0.0;
   if (use_ic) {
     if (!pc.analysed) {
@@ -350,10 +408,23 @@ void FluidSolver::solve_pressure(const std::array<std::vector<double>, 3> &coef,
     }
     pc.ic.factorize(pc.A);
     if (pc.ic.info() != Eigen::Success) bad = 1.0;
+  } else if (use_ldlt) {
+    if (!pc.analysed) {
+      pc.ldlt.analyzePattern(pc.A);
+      pc.analysed = true;
+    }
+    pc.ldlt.factorize(pc.A);
+    if (pc.ldlt.info() != Eigen::Success) bad = 1.0;
   }
   if (hx.max(bad) > 0.0) throw std::runtime_error("pressure preconditioner failed (matrix not SPD?)");
+  if (K) {
+    hx.sum(pc.E.data(), K * K);
+    pc.coarse.compute(pc.E);
+    if (pc.coarse.info() != Eigen::Success) throw std::runtime_error("pressure coarse matrix is not SPD");
+  }
 
-  Eigen::VectorXd b(n), x(n), r(n), z(n), dir(n), q(n);
+  Eigen::VectorXd b(n), x(n), r(n), z(n), dir(n), q(n), t(n);
+  Eigen::VectorXd s(K + 1), cvec(K);
   for (int m = 0; m < n; m++) {
     b[m] = bfield[owned[m]];
     x[m] = p[owned[m]];
@@ -367,7 +438,18 @@ void FluidSolver::solve_pressure(const std::array<std::vector<double>, 3> &coef,
   };
   auto precondition = [&](const Eigen::VectorXd &res, Eigen::VectorXd &out) {
     if (use_ic) out = pc.ic.solve(res);
+    else if (use_ldlt) out = pc.ldlt.solve(res);
     else if (n > 0) out = res.cwiseQuotient(pc.diag);
+  };
+  // s[0..K) = W^T v (reduced; with one extra slot for a dot product reduced with it)
+  auto restrict_to_coarse = [&](const Eigen::VectorXd &v, double extra) {
+    s.setZero();
+    for (int m = 0; m < n; m++) s[pc.group[owned[m]]] += v[m];
+    s[K] = extra;
+    hx.sum(s.data(), K + 1);
+  };
+  auto subtract_aw = [&](const Eigen::VectorXd &c, Eigen::VectorXd &v) {  // v -= A W c
+    for (const auto &e : pc.aw) v[e.row] -= e.value * c[e.col];
   };
   auto dot2 = [&](const Eigen::VectorXd &a1, const Eigen::VectorXd &b1, const Eigen::VectorXd &a2,
                   const Eigen::VectorXd &b2, double out[2]) {
@@ -383,25 +465,70 @@ void FluidSolver::solve_pressure(const std::array<std::vector<double>, 3> &coef,
     return;
   }
   const double threshold = par_.tol * par_.tol * bnorm2;
-  matvec(x, q);
-  r = b - q;
-  precondition(r, z);
-  double rr_rz[2];
-  dot2(r, r, r, z, rr_rz);
+  double rr_rz[2] = {0.0, 0.0};
   int it = 0;
-  dir = z;
-  while (rr_rz[0] >= threshold && it < par_.maxiter) {
-    matvec(dir, q);
-    const double dq = hx.sum(n ? dir.dot(q) : 0.0);
-    const double alpha = rr_rz[1] / dq;
-    x += alpha * dir;
-    r -= alpha * q;
+  if (!K) {
+    // preconditioned CG
+    matvec(x, q);
+    r = b - q;
     precondition(r, z);
-    const double rz_old = rr_rz[1];
     dot2(r, r, r, z, rr_rz);
-    it++;
-    if (!std::isfinite(rr_rz[0])) break;
-    dir = z + (rr_rz[1] / rz_old) * dir;
+    dir = z;
+    while (rr_rz[0] >= threshold && it < par_.maxiter) {
+      matvec(dir, q);
+      const double dq = hx.sum(n ? dir.dot(q) : 0.0);
+      const double alpha = rr_rz[1] / dq;
+      x += alpha * dir;
+      r -= alpha * q;
+      precondition(r, z);
+      const double rz_old = rr_rz[1];
+      dot2(r, r, r, z, rr_rz);
+      it++;
+      if (!std::isfinite(rr_rz[0])) break;
+      dir = z + (rr_rz[1] / rz_old) * dir;
+    }
+  } else {
+    // deflated PCG, "A-DEF2" of Tang et al. 2009 (the variant robust to rounding): start from
+    // x = Q b + P^T x_warm, so that W^T r = 0, and precondition with y = P^T M^-1 r + Q r
+    // = z - W E^-1 W^T (A z - r), z = M^-1 r. A y follows from A z without a second product, and A p by
+    // the recurrence of p, so one matrix-vector product per iteration.
+    matvec(x, q);
+    t = b - q;
+    restrict_to_coarse(t, 0.0);
+    cvec = pc.coarse.solve(s.head(K));
+    for (int m = 0; m < n; m++) x[m] += cvec[pc.group[owned[m]]];
+    r = t;
+    subtract_aw(cvec, r);  // r = b - A x
+    Eigen::VectorXd ap(n), ay(n);
+    double rho_old = 0.0;
+    while (it < par_.maxiter) {
+      precondition(r, z);
+      matvec(z, t);                                 // t = A z
+      ay = t - r;
+      restrict_to_coarse(ay, n ? r.squaredNorm() : 0.0);  // W^T (A z - r), and (r, r)
+      rr_rz[0] = s[K];
+      if (!(rr_rz[0] >= threshold)) break;          // converged (or NaN: caught below)
+      cvec = pc.coarse.solve(s.head(K));
+      for (int m = 0; m < n; m++) z[m] -= cvec[pc.group[owned[m]]];
+      ay = t;
+      subtract_aw(cvec, ay);                        // A y = A z - A W c
+      const double rho = hx.sum(n ? r.dot(z) : 0.0);
+      if (it == 0) {
+        dir = z;
+        ap = ay;
+      } else {
+        const double beta = rho / rho_old;
+        dir = z + beta * dir;
+        ap = ay + beta * ap;
+      }
+      rho_old = rho;
+      const double pap = hx.sum(n ? dir.dot(ap) : 0.0);
+      const double alpha = rho / pap;
+      x += alpha * dir;
+      r -= alpha * ap;
+      it++;
+    }
+    if (it == par_.maxiter) rr_rz[0] = hx.sum(n ? r.squaredNorm() : 0.0);
   }
   if (!std::isfinite(rr_rz[0]) || hx.max((n && !x.allFinite()) ? 1.0 : 0.0) > 0.0)
     throw std::runtime_error("pressure solve diverged (NaN/Inf in the solution)");

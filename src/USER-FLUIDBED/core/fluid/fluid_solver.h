@@ -32,6 +32,14 @@
 // and a block-Jacobi preconditioner whose blocks are the incomplete Cholesky factors (Eigen) of each
 // rank's owned rows (on one rank: the incomplete Cholesky factor of the whole matrix). The iteration count
 // therefore depends on the number of ranks; the converged solution does not, to the solver tolerance.
+// Block Jacobi alone leaves the smooth, long-wavelength error modes that span several ranks' blocks
+// (a tall column cut lengthwise needs ~80 iterations on 2 ranks with exact blocks, 1 on one rank), so the CG
+// is deflated (Nicolaides 1987; Frank & Vuik 2001 "subdomain deflation", the DEF1 variant of Tang et al.
+// 2009): the coarse space is spanned by piecewise-constant vectors, one per slab of z-layers of each
+// rank's block (params.deflation slabs per rank); its Galerkin matrix E = W^T A W is assembled by one
+// reduction per fluid step and factorised on every rank (dense, so the coarse space is capped at
+// kMaxCoarse vectors in all). Per CG iteration the deflation adds W^T A p to the existing reduction. On one
+// rank with the exact (Cholesky) preconditioner there is nothing to deflate and the coarse space is empty.
 #pragma once
 
 #include "block.h"
@@ -44,7 +52,15 @@
 
 namespace fluidbed::fluid {
 
-enum class Preconditioner { IncompleteCholesky, Jacobi };
+// Preconditioner of the pressure CG, per rank's block of owned rows (block Jacobi across ranks):
+//   Cholesky            exact sparse Cholesky factor (LDL^T, AMD ordering) of the block: on one rank the
+//                       CG then converges in one iteration; memory grows faster than the cells (fill-in)
+//   IncompleteCholesky  incomplete Cholesky factor (Eigen, natural ordering): O(cells) memory
+//   Jacobi              the diagonal
+//   Auto                Cholesky for blocks of at most kAutoCholeskyCells owned cells, else IncompleteCholesky
+enum class Preconditioner { Auto, Cholesky, IncompleteCholesky, Jacobi };
+constexpr std::size_t kAutoCholeskyCells = 20000;
+constexpr int kMaxCoarse = 128;
 
 struct FluidParams {
   double rho = 1000.0;      // fluid density [kg/m^3]
@@ -53,7 +69,8 @@ struct FluidParams {
   double eps_min = 0.2;     // porosity floor (numerical safeguard, counted when active)
   double tol = 1.0e-10;     // pressure solve: relative residual ||b - A p|| / ||b||
   int maxiter = 10000;      // pressure solve: iteration limit
-  Preconditioner precond = Preconditioner::IncompleteCholesky;
+  int deflation = 64;       // pressure solve: coarse (deflation) vectors per rank, 0 = none (fluid_solver.h)
+  Preconditioner precond = Preconditioner::Auto;
 };
 
 struct StepReport {
@@ -127,6 +144,9 @@ class FluidSolver {
   FluidParams par_;
   std::shared_ptr<HaloExchange> halo_;
   std::vector<double> inlet_grad_;  // face gradient of p_d at the inlet face (bottom cells)
+  // work fields of one step, kept to avoid reallocating them (entries a step does not write are not read)
+  std::array<std::vector<double>, 3> us_, E_, coef_, Fstar_;
+  std::vector<double> a_, D_, coef_out_, b_;
   bool have_old_flux_ = false;
   std::vector<const std::vector<double> *> state_fields() const;
   // the pressure matrix and its preconditioner, kept between steps: the sparsity pattern never changes, so
