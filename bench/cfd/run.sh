@@ -6,7 +6,8 @@
 #                                coupling interval (every 50), same input with and without fix cfd/drag
 #                             2: fluid-solve cost against grid size (n^3 cells, GRIDS="10 22 46 100")
 #                             3: 1 vs 2 ranks for the stage-2 case
-#   STEPS=5000 (part 1, 3), REPEAT=2, GRIDS, GSTEPS="20 10 4 2" (warm fluid steps per grid), PULSE=0
+#   STEPS=5000 (part 1, 3), REPEAT=2, GRIDS, GSTEPS="20 10 4 2" (warm fluid steps per grid), PULSE=0,
+#   GNP="1 2" (ranks of part 2)
 # The stage-2 input needs a bed: examples/layer-inversion/output/bed.restart if present, else stage 1
 # is run once into bench/cfd/output (NLARGE=50, as the example).
 set -euo pipefail
@@ -16,7 +17,7 @@ lmp="${FLUIDBED_LMP:-$repo/build/lmp}"
 mpirun="${FLUIDBED_MPIRUN:-$repo/tools/build/mpirun.sh}"
 [ -x "$lmp" ] || "$repo/fluidbed" build
 np="${1:-1}"; steps="${STEPS:-5000}"; repeat="${REPEAT:-2}"; parts="${PARTS:-1 2 3}"
-grids=(${GRIDS:-10 22 46 100}); gsteps=(${GSTEPS:-20 10 4 2}); pulse="${PULSE:-0}"
+grids=(${GRIDS:-10 22 46 100}); gsteps=(${GSTEPS:-20 10 4 2}); pulse="${PULSE:-0}"; gnps=(${GNP:-1 2})
 out="$here/output"; mkdir -p "$out"; cd "$out"
 echo "# bench/cfd $(date -u '+%Y-%m-%d %H:%M UTC'), nproc $(nproc), load average $(cut -d' ' -f1-3 /proc/loadavg)"
 
@@ -69,23 +70,30 @@ fi
 
 if [[ " $parts " == *" 2 "* ]]; then
   echo
-  echo "## 2. fluid solve against grid size: n^3 cells, 8 particles, one fluid step per DEM step, inlet pulse $pulse, np=1"
-  printf "%8s %10s %12s %12s %8s %8s %10s %10s %12s\n" cells cold_s warm_s/step us/cell-step cg_cold cg_warm maxRSS_MB lammps_MB dRSS_B/cell
-  prss=0; pc=0   # dRSS_B/cell: RSS growth per added cell from the previous grid (first row: RSS / cells)
+  echo "## 2. fluid solve against grid size: n^3 cells, 8 particles, one fluid step per DEM step, inlet pulse $pulse"
+  printf "%4s %8s %10s %12s %12s %8s %8s %12s %10s %12s\n" np cells cold_s warm_s/step us/cell-step cg_cold cg_warm maxRSS_MB/rk lammps_MB dRSS_B/cell
+  for gnp in "${gnps[@]}"; do
+  prss=0; pc=0   # dRSS_B/cell: RSS growth (sum over ranks) per added cell from the previous grid (first row: RSS / cells)
   for i in "${!grids[@]}"; do
     n=${grids[$i]}; k=${gsteps[$i]:-2}
-    /usr/bin/time -f "MAXRSS_KB %M" -o "time.grid$n" "$lmp" -in "$here/in.bench-grid" -log "log.grid$n" \
-      -var n "$n" -var nsteps "$k" -var pulse "$pulse" > /dev/null 2>&1 || { echo "grid $n failed (log.grid$n)" >&2; continue; }
-    cold=$(awk '/^Loop time of/ {print $4; exit}' "log.grid$n")
-    warm=$(awk '/^Loop time of/ {v=$4} END {print v}' "log.grid$n")
-    rss=$(awk '/MAXRSS_KB/ {print $2/1024}' "time.grid$n")
-    lmem=$(awk '/^Per MPI rank memory allocation/ {v=$(NF-1)} END {print v}' "log.grid$n")
+    # peak RSS of every rank (GNU time around each rank)
+    rm -f time.grid$n.$gnp.*
+    "$mpirun" "$gnp" bash -c 'exec /usr/bin/time -f "MAXRSS_KB %M" -o "time.grid'$n.$gnp'.$OMPI_COMM_WORLD_RANK" "$@"' _ \
+      "$lmp" -in "$here/in.bench-grid" -log "log.grid$n.$gnp" \
+      -var n "$n" -var nsteps "$k" -var pulse "$pulse" > /dev/null 2>&1 || { echo "grid $n np $gnp failed (log.grid$n.$gnp)" >&2; continue; }
+    lg="log.grid$n.$gnp"
+    cold=$(awk '/^Loop time of/ {print $4; exit}' "$lg")
+    warm=$(awk '/^Loop time of/ {v=$4} END {print v}' "$lg")
+    rss=$(cat time.grid$n.$gnp.* | awk '/MAXRSS_KB/ {s += $2/1024; if ($2/1024 > m) m = $2/1024} END {print s, m}')
+    rsum=${rss% *}; rmax=${rss#* }
+    lmem=$(awk '/^Per MPI rank memory allocation/ {v=$(NF-1)} END {print v}' "$lg")
     # CG iterations: thermo column 2 of the first step of the cold run and the last step of the warm run
-    itc=$(awk 'NF==5 && $1==1 && $2 ~ /^[0-9]+$/ {print $2; exit}' "log.grid$n")
-    itw=$(awk 'NF==5 && $1 ~ /^[0-9]+$/ && $2 ~ /^[0-9]+$/ {v=$2} END {print v}' "log.grid$n")
-    printf "%8d %10.3f %12.4f %12.3f %8s %8s %10.1f %10s %12.0f\n" "$((n*n*n))" "$cold" "$(awk "BEGIN{print $warm/$k}")" \
-      "$(awk "BEGIN{print 1e6*$warm/$k/($n*$n*$n)}")" "$itc" "$itw" "$rss" "$lmem" "$(awk "BEGIN{print ($rss-$prss)*1048576/($n*$n*$n-$pc)}")"
-    prss=$rss; pc=$((n*n*n))
+    itc=$(awk 'NF==5 && $1==1 && $2 ~ /^[0-9]+$/ {print $2; exit}' "$lg")
+    itw=$(awk 'NF==5 && $1 ~ /^[0-9]+$/ && $2 ~ /^[0-9]+$/ {v=$2} END {print v}' "$lg")
+    printf "%4d %8d %10.3f %12.4f %12.3f %8s %8s %12.1f %10s %12.0f\n" "$gnp" "$((n*n*n))" "$cold" "$(awk "BEGIN{print $warm/$k}")" \
+      "$(awk "BEGIN{print 1e6*$warm/$k/($n*$n*$n)}")" "$itc" "$itw" "$rmax" "$lmem" "$(awk "BEGIN{print ($rsum-$prss)*1048576/($n*$n*$n-$pc)}")"
+    prss=$rsum; pc=$((n*n*n))
+  done
   done
 fi
 

@@ -60,6 +60,8 @@ class FixFluidbedCFD : public Fix {
   bool coupling_step(bigint step) const { return step % every == 0; }
   bigint last_solve() const { return last_solve_step; }
   double fluid_density() const { return params.rho; }
+  double last_cfl() const { return report.cfl; }
+  int coupling_interval() const { return every; }
   double fluid_viscosity() const { return params.mu; }
   double gravity() const { return params.gravity; }
   void register_drag(FixFluidbedDrag *d);

@@ -28,7 +28,9 @@
 #include "update.h"
 #include "utils.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -46,7 +48,7 @@ static constexpr double MY_PI = 3.14159265358979323846;
 /* ---------------------------------------------------------------------- */
 
 FixFluidbedDrag::FixFluidbedDrag(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), cfd(nullptr), species_by_group(0), update_every(0), avec_ellipsoid(nullptr), pstate(nullptr),
+    Fix(lmp, narg, arg), cfd(nullptr), species_by_group(0), update_every(0), stability_reported(0), avec_ellipsoid(nullptr), pstate(nullptr),
     fluidforce(nullptr), nmax_out(0), ilevel_respa(0)
 {
   if (narg < 5) error->all(FLERR, "Illegal fix fluidbed/drag command: need the fluidbed/cfd fix ID and a law");
@@ -306,11 +308,42 @@ void FixFluidbedDrag::post_force(int /*vflag*/)
       pstate[i][S_K] = kbuf[i] = coefficient(i, lf, g, &pstate[i][S_RE], &pstate[i][S_CD]);
     }
     cfd->solve_fluid(this, kbuf.data());
+    check_stability();
     sample_fields(true, false);  // the new fields at the particles, same weights
   } else if (update_every) {
     sample_fields(false, true);  // fields at the current positions, law re-evaluated
   }
   apply_forces();
+}
+
+void FixFluidbedDrag::check_stability()
+{
+  // Explicit particle drag between coupling steps, f = K (u - v) with v advanced by the DEM step, is stable
+  // for dt K / m < 2; the fluid step N dt is bounded by the explicit convection (CFL 0.5 over N dt). Report
+  // both once (and warn if the DEM step exceeds the shortest relaxation time m/K).
+  double tau = std::numeric_limits<double>::max();
+  for (int i = 0; i < atom->nlocal; i++)
+    if (kbuf[i] > 0.0) tau = std::min(tau, atom->rmass[i] / kbuf[i]);
+  double all = tau;
+  MPI_Allreduce(&tau, &all, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (all == std::numeric_limits<double>::max()) return;
+  const double dt = update->dt;
+  const int every = cfd->coupling_interval();
+  const double cfl = cfd->last_cfl();
+  if (!stability_reported && comm->me == 0) {
+    const std::string nmax = cfl > 0.0 ? fmt::format("{}", std::max(1, int(0.5 * every / cfl))) : "unbounded";
+    utils::logmesg(lmp,
+                   "Fix fluidbed/drag {}: shortest particle relaxation time m/K = {:.3g} (DEM timestep {:.3g}, "
+                   "stable below 2 m/K); fluid CFL {:.3g} over every {} steps: coupling interval every <= {} "
+                   "keeps CFL <= 0.5\n",
+                   id, all, dt, cfl, every, nmax);
+  }
+  if (dt > all && !stability_reported && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix fluidbed/drag: the timestep {:.3g} exceeds the shortest particle relaxation time m/K = "
+                   "{:.3g}: the explicit particle drag becomes unstable at dt > 2 m/K; reduce the timestep",
+                   dt, all);
+  stability_reported = 1;
 }
 
 void FixFluidbedDrag::sample_fields(bool cached_weights, bool new_coefficient)

@@ -80,6 +80,8 @@ class FixFluidbedDrag : public Fix {
   fluidbed::geometry::ShapeInvariantsCache shape_cache;
 
   int update_every;     // 1: re-interpolate and re-evaluate the law every step
+  int stability_reported;  // the time-step / coupling-interval estimate was printed
+  void check_stability();
   bool need_lengthwise; // the law reads Particle::lengthwise_sphericity
   double **pstate;      // per atom coupling state: K, eps, u, grad p, Re, Cd (persistent, migrates, restart)
   std::vector<double> kbuf;
