@@ -291,6 +291,7 @@ void FixFluidbedDrag::setup(int /*vflag*/)
   cfd->deposit_particles(this);
   sample_fields(true, true);
   apply_forces();
+  check_stability();  // (in setup: printed before the thermo header)
 }
 
 void FixFluidbedDrag::post_force(int /*vflag*/)
@@ -308,7 +309,6 @@ void FixFluidbedDrag::post_force(int /*vflag*/)
       pstate[i][S_K] = kbuf[i] = coefficient(i, lf, g, &pstate[i][S_RE], &pstate[i][S_CD]);
     }
     cfd->solve_fluid(this, kbuf.data());
-    check_stability();
     sample_fields(true, false);  // the new fields at the particles, same weights
   } else if (update_every) {
     sample_fields(false, true);  // fields at the current positions, law re-evaluated
@@ -323,7 +323,7 @@ void FixFluidbedDrag::check_stability()
   // both once (and warn if the DEM step exceeds the shortest relaxation time m/K).
   double tau = std::numeric_limits<double>::max();
   for (int i = 0; i < atom->nlocal; i++)
-    if (kbuf[i] > 0.0) tau = std::min(tau, atom->rmass[i] / kbuf[i]);
+    if (pstate[i][S_K] > 0.0) tau = std::min(tau, atom->rmass[i] / pstate[i][S_K]);
   double all = tau;
   MPI_Allreduce(&tau, &all, 1, MPI_DOUBLE, MPI_MIN, world);
   if (all == std::numeric_limits<double>::max()) return;
@@ -331,12 +331,15 @@ void FixFluidbedDrag::check_stability()
   const int every = cfd->coupling_interval();
   const double cfl = cfd->last_cfl();
   if (!stability_reported && comm->me == 0) {
-    const std::string nmax = cfl > 0.0 ? fmt::format("{}", std::max(1, int(0.5 * every / cfl))) : "unbounded";
+    // the CFL of the last fluid step (none before the first): every <= N keeps it <= 0.5
+    const std::string cfl_text =
+        cfl > 0.0 ? fmt::format("; fluid CFL {:.3g} over every {} steps: every <= {} keeps CFL <= 0.5", cfl, every,
+                                std::max(1, int(0.5 * every / cfl)))
+                  : std::string();
     utils::logmesg(lmp,
                    "Fix fluidbed/drag {}: shortest particle relaxation time m/K = {:.3g} (DEM timestep {:.3g}, "
-                   "stable below 2 m/K); fluid CFL {:.3g} over every {} steps: coupling interval every <= {} "
-                   "keeps CFL <= 0.5\n",
-                   id, all, dt, cfl, every, nmax);
+                   "stable below 2 m/K){}\n",
+                   id, all, dt, cfl_text);
   }
   if (dt > all && !stability_reported && comm->me == 0)
     error->warning(FLERR,

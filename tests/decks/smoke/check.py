@@ -36,4 +36,9 @@ run = run_lmp(args, deck, "in.smoke")
 thermo = read_thermo(run.log)
 checks.true(len(thermo) == 1 and thermo[0]["Step"][-1] == 20, "in.smoke ran 20 steps")
 checks.true(all(0.0 <= t <= 90.0 for t in thermo[0]["c_theta"]), "mean orientation angle within [0, 90] deg")
+# fix fluidbed/drag reports the shortest particle relaxation time before the run (not inside the thermo
+# table, which log parsers must be able to read)
+tau = re.search(r"shortest particle relaxation time m/K = (\S+) \(DEM timestep (\S+),", run.log)
+checks.true(tau is not None and float(tau.group(1)) > 0.0 and float(tau.group(2)) > 0.0,
+            "fix fluidbed/drag reports m/K and the timestep")
 sys.exit(checks.report())

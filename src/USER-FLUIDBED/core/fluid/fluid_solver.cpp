@@ -330,10 +330,7 @@ void FluidSolver::solve_pressure(const std::array<std::vector<double>, 3> &coef,
     pc.ghost_work.assign(blk_.size(), 0.0);
     // coarse space: slabs of z-layers of every rank's block, numbered rank by rank
     const int nr = hx.nranks();
-    Preconditioner kind0 = par_.precond;
-    if (kind0 == Preconditioner::Auto)
-      kind0 = std::size_t(n) <= kAutoCholeskyCells ? Preconditioner::Cholesky : Preconditioner::IncompleteCholesky;
-    const bool exact = nr == 1 && kind0 == Preconditioner::Cholesky;
+    const bool exact = nr == 1 && resolved_preconditioner() == Preconditioner::Cholesky;
     const int per_rank =
         (par_.deflation <= 0 || exact) ? 0 : std::max(1, std::min(par_.deflation, kMaxCoarse / nr));
     const int nzo = blk_.owned().hi[2] - blk_.owned().lo[2];
@@ -395,9 +392,7 @@ void FluidSolver::solve_pressure(const std::array<std::vector<double>, 3> &coef,
   }
   pc.A.setFromTriplets(pc.triplets.begin(), pc.triplets.end());
   const bool distributed = hx.nranks() > 1;
-  Preconditioner kind = par_.precond;
-  if (kind == Preconditioner::Auto)
-    kind = std::size_t(n) <= kAutoCholeskyCells ? Preconditioner::Cholesky : Preconditioner::IncompleteCholesky;
+  const Preconditioner kind = resolved_preconditioner();
   const bool use_ic = kind == Preconditioner::IncompleteCholesky && n > 0;
   const bool use_ldlt = kind == Preconditioner::Cholesky && n > 0;
   double bad = 0.0;
@@ -536,6 +531,15 @@ void FluidSolver::solve_pressure(const std::array<std::vector<double>, 3> &coef,
   rep.iterations = it;
   rep.residual = std::sqrt(rr_rz[0] / bnorm2);
   rep.converged = rr_rz[0] < threshold;
+}
+
+Preconditioner FluidSolver::resolved_preconditioner() const
+{
+  if (par_.precond != Preconditioner::Auto) return par_.precond;
+  std::array<std::size_t, 3> e;
+  for (int d = 0; d < 3; d++) e[d] = std::size_t(std::max(0, blk_.owned().hi[d] - blk_.owned().lo[d]));
+  std::sort(e.begin(), e.end());
+  return e[0] * e[1] <= kAutoCholeskyBand ? Preconditioner::Cholesky : Preconditioner::IncompleteCholesky;
 }
 
 double FluidSolver::inlet_dynamic_pressure() const

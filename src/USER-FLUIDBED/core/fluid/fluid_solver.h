@@ -57,9 +57,12 @@ namespace fluidbed::fluid {
 //                       CG then converges in one iteration; memory grows faster than the cells (fill-in)
 //   IncompleteCholesky  incomplete Cholesky factor (Eigen, natural ordering): O(cells) memory
 //   Jacobi              the diagonal
-//   Auto                Cholesky for blocks of at most kAutoCholeskyCells owned cells, else IncompleteCholesky
+//   Auto                Cholesky for thin blocks, whose two smaller cell counts multiply to at most
+//                       kAutoCholeskyBand (2-D and column grids: the factor of such a banded matrix costs
+//                       ~ cells x band^2), else IncompleteCholesky (3-D blocks: the fill-in of the exact
+//                       factor makes it slower than IC from ~10^4 cells on)
 enum class Preconditioner { Auto, Cholesky, IncompleteCholesky, Jacobi };
-constexpr std::size_t kAutoCholeskyCells = 20000;
+constexpr std::size_t kAutoCholeskyBand = 64;
 constexpr int kMaxCoarse = 128;
 
 struct FluidParams {
@@ -138,6 +141,8 @@ class FluidSolver {
   void pack_owned(std::vector<double> &out) const;
   void unpack_global(const double *global, bool have_old_flux);
   bool have_old_flux() const { return have_old_flux_; }
+  // the preconditioner used for this block (Auto resolved)
+  Preconditioner resolved_preconditioner() const;
 
  private:
   Block blk_;
