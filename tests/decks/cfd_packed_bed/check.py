@@ -13,6 +13,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
+from fluidbed_reference import sphere_drag  # noqa: E402
 from fluidbed_testlib import Checks, deck_args, read_thermo, run_lmp  # noqa: E402
 
 args = deck_args(__doc__)
@@ -24,17 +25,11 @@ eps = 1 - 4 * (math.pi / 6) * d ** 3 / a ** 3
 
 
 def difelice(eps, w):
-    re = rho * eps * d * w / mu
-    cd = (0.63 + 4.8 / math.sqrt(re)) ** 2
-    chi = 3.7 - 0.65 * math.exp(-(1.5 - math.log10(re)) ** 2 / 2)
-    return math.pi / 8 * cd * rho * d * d * eps ** (2 - chi) * w * w
+    return sphere_drag("difelice", rho, mu, d, eps, w)
 
 
 def rong2013(eps, w):
-    re = rho * eps * d * w / mu
-    cd = (0.63 + 4.8 / math.sqrt(re)) ** 2
-    beta = 2.65 * (eps + 1) - (5.3 - 3.5 * eps) * eps ** 2 * math.exp(-(1.5 - math.log10(re)) ** 2 / 2)
-    return math.pi / 8 * cd * rho * d * d * eps ** (2 - beta) * w * w
+    return sphere_drag("rong2013", rho, mu, d, eps, w)
 
 
 ergun = 150 * mu * U0 * (1 - eps) ** 2 / (eps ** 3 * d * d) + 1.75 * rho * U0 ** 2 * (1 - eps) / (eps ** 3 * d)

@@ -24,6 +24,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
+from fluidbed_reference import sphere_drag, uniform_bed_velocity  # noqa: E402
 from fluidbed_testlib import Checks, deck_args, run_lmp  # noqa: E402
 
 args = deck_args(__doc__)
@@ -41,23 +42,12 @@ W = N * (rhop - rho) * V * g / A
 
 def difelice(eps, w):
     """Di Felice (1994) drag force on one sphere at voidage eps and interstitial slip w (physics.md Sec. 1)."""
-    re = rho * eps * d * w / mu
-    cd = (0.63 + 4.8 / math.sqrt(re)) ** 2
-    chi = 3.7 - 0.65 * math.exp(-(1.5 - math.log10(re)) ** 2 / 2)
-    return math.pi / 8 * cd * rho * d * d * eps ** (2 - chi) * w * w
+    return sphere_drag("difelice", rho, mu, d, eps, w)
 
 
 def umf_difelice(eps):
-    """Superficial U at which a uniform bed of voidage eps carries its buoyant weight:
-    -dp/dz = n f_d(U/eps)/eps and dp = W  <=>  f_d(U/eps)/eps = (rho_p - rho) V g (bisection in log U)."""
-    lo, hi = 1e-8, 10.0
-    for _ in range(200):
-        u = math.sqrt(lo * hi)
-        if difelice(eps, u / eps) / eps > (rhop - rho) * V * g:
-            hi = u
-        else:
-            lo = u
-    return math.sqrt(lo * hi)
+    """Superficial U at which a uniform bed of voidage eps carries its buoyant weight (Di Felice)."""
+    return uniform_bed_velocity("difelice", rho, mu, d, rhop, g, eps)
 
 
 t0, c0 = time.time(), resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime

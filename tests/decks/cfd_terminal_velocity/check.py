@@ -16,6 +16,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
+from fluidbed_reference import slip_for_force  # noqa: E402
 from fluidbed_testlib import Checks, deck_args, read_thermo, run_lmp  # noqa: E402
 
 args = deck_args(__doc__)
@@ -29,20 +30,8 @@ vt1 = sre ** 2 * mu / (rho * d)
 
 
 def difelice_terminal(eps):
-    V = math.pi * d ** 3 / 6
-    W = (rhop - rho) * V * g
-
-    def force(w):
-        re = rho * eps * d * w / mu
-        cd = (0.63 + 4.8 / math.sqrt(re)) ** 2
-        chi = 3.7 - 0.65 * math.exp(-(1.5 - math.log10(re)) ** 2 / 2)
-        return math.pi / 8 * cd * rho * d * d * eps ** (2 - chi) * w * w
-
-    lo, hi = 1e-6, 10.0
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if force(mid) < W else (lo, mid)
-    return 0.5 * (lo + hi)
+    """slip at which the Di Felice drag at voidage eps carries the buoyant weight"""
+    return slip_for_force("difelice", rho, mu, d, eps, (rhop - rho) * math.pi * d ** 3 / 6 * g)
 
 
 def checks_for(th, upd):
