@@ -172,3 +172,37 @@ TEST(VoidFractionMapping, DividedSplitsAParticleOnAFaceInHalves)
     if (cw.cell == 0) left += cw.w;
   EXPECT_NEAR(left, 0.5, 1e-12);
 }
+
+TEST(FluidSolver, MomentumGivenToParticlesEqualsThePressureDropAcrossPorosityJumps)
+{
+  // Steady flow through fixed particles (S = 0) in a bed only a few cells tall, with porosity jumps from
+  // cell to cell (0.4 | 0.55 | 0.8 | 1.0 ...), periodic sides (no wall shear). The particles receive the drag
+  // sum_c beta_c u_c V (their interpolated cell velocity) and the dynamic pressure force
+  // -sum_c (1 - eps_c) V dp/dz; the fluid's momentum balance says their sum equals the frictional pressure
+  // drop times the area (plenum inflow and outflow carry the same momentum flux rho U0^2 A). A face
+  // drag that is not the one the particles feel breaks this by several per cent at such jumps.
+  auto s = make({2, 2, 20}, {0.01, 0.01, 0.1}, {true, true, false});
+  const double V = s.grid().cell_volume(), A = 0.01 * 0.01, U0 = 0.004;
+  const double eps_k[4] = {0.4, 0.55, 0.8, 1.0}, beta_k[4] = {8e5, 3e5, 6e4, 0.0};
+  std::vector<double> solids(s.block().size(), 0.0);
+  for (int k = 0; k < 4; k++)
+    for (int j = 0; j < 2; j++)
+      for (int i = 0; i < 2; i++) solids[s.cell(i, j, k)] = (1 - eps_k[k]) * V;
+  s.set_solids_volume(solids);
+  s.set_solids_volume(solids);
+  for (int k = 0; k < 4; k++)
+    for (int j = 0; j < 2; j++)
+      for (int i = 0; i < 2; i++) s.beta[s.cell(i, j, k)] = beta_k[k];
+  for (int n = 0; n < 400; n++) s.step(2e-3, U0);
+  double drag = 0.0, pg = 0.0;
+  for (std::size_t c : s.block().owned_cells()) {
+    drag += s.beta[c] * s.u[2][c] * V;
+    pg += -(1 - s.eps[c]) * V * s.gradp[2][c];
+  }
+  const double dpA = s.inlet_dynamic_pressure() * A;
+  std::printf("dp A = %.6e N, drag + pressure force on particles = %.6e N (drag %.4e, pressure %.4e)\n", dpA,
+              drag + pg, drag, pg);
+  EXPECT_NEAR(dpA, drag + pg, 1e-8 * dpA);
+  // and the interstitial velocity of each bed cell is the superficial velocity over its porosity
+  for (int k = 0; k < 4; k++) EXPECT_NEAR(s.u[2][s.cell(0, 0, k)], U0 / eps_k[k], 1e-9 * U0 / eps_k[k]);
+}

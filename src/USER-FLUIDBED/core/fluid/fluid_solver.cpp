@@ -188,14 +188,19 @@ StepReport FluidSolver::step(double dt, double U0)
       const std::size_t nb = c + stride[d];
       const double A = g.face_area(d), h = g.h[d];
       if (t == Side::Interior) {
-        // face momentum balance of the normal velocity (MAC-like): the implicit drag and the porosity at
-        // the face are the means of the two cells, the transient term uses the face's own old velocity,
-        // the explicit forces are interpolated. It is dt-independent in the steady state
-        // (beta_f u_f = -eps_f dp/dn) and keeps a porosity jump (the top of a bed) free of overshoots.
+        // face momentum balance of the normal velocity (MAC-like): the porosity at the face is the mean of
+        // the two cells, the transient term uses the face's own old velocity, the explicit forces are
+        // interpolated. It is dt-independent in the steady state (beta_f u_f = -eps_f dp/dn) and keeps a
+        // porosity jump (the top of a bed) free of overshoots. The implicit drag of the face,
+        // beta_f = eps_f (beta_a/eps_a + beta_b/eps_b)/2, is the one for which the drag of all face
+        // balances, sum_f beta_f u_f V with u_f = F_f/(eps_f A), equals the drag the particles feel from
+        // the cell velocities u_c = (F_- + F_+)/(2 eps_c A), sum_c beta_c u_c V: the fluid loses exactly
+        // the momentum the particles gain, also across a porosity jump. (With the plain mean of beta a
+        // bed a few cells tall lost ~15% of its frictional pressure drop.)
         const double ef = 0.5 * (eps[c] + eps[nb]);
         const double ef_old = 0.5 * (eps_old[c] + eps_old[nb]);
         const double uf_old = have_old_flux_ ? flux[d][c] / (ef_old * A) : 0.5 * (u[d][c] + u[d][nb]);
-        const double af = rho * ef / dt + 0.5 * (beta[c] + beta[nb]);
+        const double af = rho * ef / dt + ef * 0.5 * (beta[c] / eps[c] + beta[nb] / eps[nb]);
         const double ubar = (rho * ef_old * uf_old / dt + 0.5 * (E[d][c] + E[d][nb])) / af;
         coef[d][c] = ef * (ef / af) * A / h;
         Fstar[d][c] = ef * ubar * A;

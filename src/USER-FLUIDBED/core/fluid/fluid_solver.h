@@ -14,11 +14,13 @@
 //      and the particle drag implicit: (rho eps/dt + beta) u* = rho eps_old u^n/dt + S + explicit terms,
 //      beta = sum_i w_ic K_i / V_c, S = sum_i w_ic K_i v_i / V_c (K_i from the drag law, f_d = K (u - v));
 //   2. projection: face fluxes F_f = eps_f (u*_f - D_f dp/dn) A_f from a face momentum balance of the normal
-//      velocity (a_f = rho eps_f/dt + beta_f with cell means, the face's own old velocity in the transient
-//      term, interpolated explicit forces; D_f = eps_f/a_f), inserted in the discrete
-//      continuity equation -> a symmetric positive definite pressure system, solved by conjugate gradients
-//      preconditioned by incomplete Cholesky (Eigen);
-//   3. cell velocities reconstructed from the face fluxes (mean of the two face velocities per direction);
+//      velocity (a_f = rho eps_f/dt + beta_f, eps_f the mean of the two cells and beta_f = eps_f (beta_a/eps_a +
+//      beta_b/eps_b)/2, which makes the fluid's drag equal the particles' also across porosity jumps; the
+//      face's own old velocity in the transient term, interpolated explicit forces; D_f = eps_f/a_f), inserted
+//      in the discrete continuity equation -> a symmetric positive definite pressure system, solved by
+//      deflated preconditioned conjugate gradients (see Parallel below);
+//   3. cell velocities reconstructed from the face fluxes (mean superficial velocity of the two faces per
+//      direction over the cell porosity);
 //      the cell pressure gradient handed to the particles is the mean of the two face gradients.
 // Boundaries: z-lo inlet with uniform superficial velocity U0; z-hi outlet at p_d = 0 (zero-gradient velocity);
 // non-periodic x, y faces are no-slip walls; periodic x, y wrap.
