@@ -41,7 +41,7 @@ static const char *const STYLE = "pair fluidbed/hertz/ellipsoid";
 /* ---------------------------------------------------------------------- */
 
 PairFluidbedHertzEllipsoid::PairFluidbedHertzEllipsoid(LAMMPS *lmp) :
-    Pair(lmp), profile(false), omega(nullptr), bounding(nullptr), nmax_omega(0), fix_history(nullptr), avec(nullptr)
+    Pair(lmp), profile(false), omega(nullptr), bounding(nullptr), prepared_index(nullptr), nmax_omega(0), fix_history(nullptr), avec(nullptr)
 {
   single_enable = 0;
   no_virial_fdotr_compute = 1;
@@ -76,6 +76,7 @@ PairFluidbedHertzEllipsoid::~PairFluidbedHertzEllipsoid()
   }
   memory->destroy(omega);
   memory->destroy(bounding);
+  memory->destroy(prepared_index);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -89,6 +90,7 @@ void PairFluidbedHertzEllipsoid::allocate()
     for (int j = i; j <= n; j++) setflag[i][j] = 0;
   memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
   coefficients.assign((n + 1) * (n + 1), ct::InteractionCoefficients());
+  constants.assign((n + 1) * (n + 1), ct::ModelConstants());
   max_bounding_radius.assign(n + 1, 0.0);
 }
 
@@ -223,6 +225,9 @@ double PairFluidbedHertzEllipsoid::init_one(int i, int j)
   if (setflag[i][j] == 0)
     error->all(FLERR, "{}: pair_coeff {} {} not set (no mixing rule: give every type pair)", STYLE,
                i, j);
+  // the type pair's material constants (E*, G*, 4/3 E*, delta_t,max factor), once per run
+  const int n = atom->ntypes + 1;
+  constants[i * n + j] = constants[j * n + i] = ct::model_constants(coeff_of(i, j));
   return max_bounding_radius[i] + max_bounding_radius[j];
 }
 
@@ -234,13 +239,17 @@ void PairFluidbedHertzEllipsoid::update_per_atom_kinematics()
   if (nall > nmax_omega) {
     memory->destroy(omega);
     memory->destroy(bounding);
+    memory->destroy(prepared_index);
     nmax_omega = atom->nmax;
     memory->create(omega, nmax_omega, 3, "pair:omega");
     memory->create(bounding, nmax_omega, "pair:bounding");
-    prepared.resize(nmax_omega);
+    memory->create(prepared_index, nmax_omega, "pair:prepared_index");
   }
+  // spheres need only their radius (closed forms); the matrices of the others once per step
+  prepared.clear();
   int *ellipsoid = atom->ellipsoid;
   for (int i = 0; i < nall; i++) {
+    prepared_index[i] = -1;
     if (ellipsoid[i] < 0) {
       omega[i][0] = omega[i][1] = omega[i][2] = 0.0;
       bounding[i] = 0.0;
@@ -248,8 +257,11 @@ void PairFluidbedHertzEllipsoid::update_per_atom_kinematics()
     }
     const AtomVecEllipsoid::Bonus &b = avec->bonus[ellipsoid[i]];
     fluidbed_atoms::angular_velocity(b, atom->rmass[i], atom->angmom[i], omega[i]);
-    prepared[i] = ct::prepare(fluidbed_atoms::pose(b, atom->x[i]));
-    bounding[i] = prepared[i].bound;
+    const double *s = b.shape;
+    bounding[i] = MAX(s[0], MAX(s[1], s[2]));
+    if (s[0] == s[1] && s[1] == s[2]) continue;
+    prepared_index[i] = static_cast<int>(prepared.size());
+    prepared.push_back(ct::prepare(fluidbed_atoms::pose(b, atom->x[i])));
   }
 }
 
@@ -259,7 +271,19 @@ void PairFluidbedHertzEllipsoid::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   update_per_atom_kinematics();
+  if (profile)
+    compute_pairs<true>();
+  else
+    compute_pairs<false>();
+  if (vflag_fdotr) virial_fdotr_compute();
+}
 
+/* ----------------------------------------------------------------------
+   the pair loop; PROFILE adds the timers around detection and force model
+------------------------------------------------------------------------- */
+
+template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
+{
   const bool update_history = update->setupflag == 0;
   const double dt = update->dt;
   double **x = atom->x;
@@ -271,6 +295,8 @@ void PairFluidbedHertzEllipsoid::compute(int eflag, int vflag)
   int *ellipsoid = atom->ellipsoid;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
+  const int ntypes1 = atom->ntypes + 1;
+  const ct::ModelOptions &opts = model.options();
 
   const int inum = list->inum;
   int *ilist = list->ilist;
@@ -285,11 +311,16 @@ void PairFluidbedHertzEllipsoid::compute(int eflag, int vflag)
   auto seconds = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double>(b - a).count();
   };
+  Clock::time_point t0;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
     if (ellipsoid[i] < 0) error->one(FLERR, "{}: atom {} has no ellipsoid shape", STYLE, atom->tag[i]);
+    const ct::ModelConstants *constants_i = &constants[itype * ntypes1];
+    const bool sphere_i = prepared_index[i] < 0;
+    const double bound_i = bounding[i];
+    const ct::Vec3 x_i{x[i][0], x[i][1], x[i][2]};
     int *touch = firsttouch[i];
     double *allhistory = firsthistory[i];
     int *jlist = firstneigh[i];
@@ -298,10 +329,9 @@ void PairFluidbedHertzEllipsoid::compute(int eflag, int vflag)
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       double *history = &allhistory[kHistorySize * jj];
-      const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1], delz = x[i][2] - x[j][2];
+      const double delx = x_i[0] - x[j][0], dely = x_i[1] - x[j][1], delz = x_i[2] - x[j][2];
       const double rsq = delx * delx + dely * dely + delz * delz;
-      const int jtype = type[j];
-      const double reach = bounding[i] + bounding[j];
+      const double reach = bound_i + bounding[j];
       if (rsq >= reach * reach) {  // bounding spheres apart (the exact test for two spheres)
         touch[jj] = 0;
         for (int k = 0; k < kHistorySize; k++) history[k] = 0.0;
@@ -309,19 +339,42 @@ void PairFluidbedHertzEllipsoid::compute(int eflag, int vflag)
       }
       if (ellipsoid[j] < 0)
         error->one(FLERR, "{}: atom {} has no ellipsoid shape", STYLE, atom->tag[j]);
-      // warm start: the last common normal, or the last separating direction of a pair apart
-      const ct::Vec3 warm{history[3], history[4], history[5]};
-      const bool have_warm = warm[0] * warm[0] + warm[1] * warm[1] + warm[2] * warm[2] > 0.25;
-      const long long fb = detector.counters().fallbacks, fl = detector.counters().failures,
-                      ms = detector.counters().multistarts;
-      const auto t_detect = profile ? Clock::now() : Clock::time_point();
-      const ct::ContactGeometry g = detector.detect(prepared[i], prepared[j], have_warm ? &warm : nullptr);
-      if (profile) weighted[OUT_DETECT_TIME] += seconds(t_detect, Clock::now());
       // pairs across ranks are computed twice with newton off: count each half
       const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
-      weighted[OUT_MULTISTARTS] += share * (detector.counters().multistarts - ms);
-      weighted[OUT_FALLBACKS] += share * (detector.counters().fallbacks - fb);
-      weighted[OUT_FAILURES] += share * (detector.counters().failures - fl);
+      const ct::Vec3 x_j{x[j][0], x[j][1], x[j][2]};
+      ct::ContactGeometry g;
+      if (PROFILE) t0 = Clock::now();
+      if (sphere_i && prepared_index[j] < 0) {
+        // two spheres: the closed form of the detector, without the search set-up
+        ct::sphere_contact(x_i, bound_i, x_j, bounding[j], g);
+      } else {
+        // warm start: the last common normal, or the last separating direction of a pair apart
+        const ct::Vec3 warm{history[3], history[4], history[5]};
+        const bool have_warm = warm[0] * warm[0] + warm[1] * warm[1] + warm[2] * warm[2] > 0.25;
+        const ct::DetectionCounters before = detector.counters();
+        // a sphere meeting an ellipsoid: its (orientation-free) matrices on the fly
+        ct::PreparedEllipsoid sphere_prepared;
+        const ct::PreparedEllipsoid *pi = nullptr, *pj = nullptr;
+        if (sphere_i) {
+          sphere_prepared = ct::prepare(ct::EllipsoidPose{x_i, {bound_i, bound_i, bound_i}, {1, 0, 0, 0}});
+          pi = &sphere_prepared;
+        } else {
+          pi = &prepared[prepared_index[i]];
+        }
+        if (prepared_index[j] < 0) {
+          const double r = bounding[j];
+          sphere_prepared = ct::prepare(ct::EllipsoidPose{x_j, {r, r, r}, {1, 0, 0, 0}});
+          pj = &sphere_prepared;
+        } else {
+          pj = &prepared[prepared_index[j]];
+        }
+        g = detector.detect(*pi, *pj, have_warm ? &warm : nullptr);
+        const ct::DetectionCounters &after = detector.counters();
+        weighted[OUT_MULTISTARTS] += share * (after.multistarts - before.multistarts);
+        weighted[OUT_FALLBACKS] += share * (after.fallbacks - before.fallbacks);
+        weighted[OUT_FAILURES] += share * (after.failures - before.failures);
+      }
+      if (PROFILE) weighted[OUT_DETECT_TIME] += seconds(t0, Clock::now());
       if (!g.touching) {
         // no contact: no tangential history; keep the separating direction (FixNeighHistory drops
         // it at the next neighbour-list build, as only touching pairs are carried over)
@@ -334,19 +387,19 @@ void PairFluidbedHertzEllipsoid::compute(int eflag, int vflag)
       touch[jj] = 1;
 
       ct::ContactKinematics kin;
+      kin.x_i = x_i;
+      kin.x_j = x_j;
       for (int k = 0; k < 3; k++) {
-        kin.x_i[k] = x[i][k];
-        kin.x_j[k] = x[j][k];
         kin.v_i[k] = v[i][k];
         kin.v_j[k] = v[j][k];
         kin.omega_i[k] = omega[i][k];
         kin.omega_j[k] = omega[j][k];
       }
       kin.meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
-      const auto t_model = profile ? Clock::now() : Clock::time_point();
-      const ct::ContactForces out =
-          model.evaluate(g, kin, coeff_of(itype, jtype), dt, history, update_history);
-      if (profile) weighted[OUT_MODEL_TIME] += seconds(t_model, Clock::now());
+      if (PROFILE) t0 = Clock::now();
+      const ct::ContactForces out = ct::evaluate_contact(g, kin, constants_i[type[j]], opts, dt,
+                                                         history, update_history);
+      if (PROFILE) weighted[OUT_MODEL_TIME] += seconds(t0, Clock::now());
       for (int k = 0; k < 3; k++) history[3 + k] = g.normal[k];
 
       for (int k = 0; k < 3; k++) {
@@ -376,8 +429,6 @@ void PairFluidbedHertzEllipsoid::compute(int eflag, int vflag)
   pvector[OUT_MULTISTARTS] = counted[OUT_MULTISTARTS];
   pvector[OUT_FALLBACKS] = counted[OUT_FALLBACKS];
   pvector[OUT_FAILURES] = counted[OUT_FAILURES];
-
-  if (vflag_fdotr) virial_fdotr_compute();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -440,5 +491,6 @@ void PairFluidbedHertzEllipsoid::read_restart(FILE *fp)
 
 double PairFluidbedHertzEllipsoid::memory_usage()
 {
-  return (double) nmax_omega * 3 * sizeof(double);
+  return (double) nmax_omega * (4 * sizeof(double) + sizeof(int)) +
+         (double) prepared.capacity() * sizeof(ct::PreparedEllipsoid);
 }

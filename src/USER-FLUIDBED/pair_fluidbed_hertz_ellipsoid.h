@@ -48,12 +48,14 @@ class PairFluidbedHertzEllipsoid : public Pair {
   fluidbed::contact::HertzMindlinModel model;
   fluidbed::contact::EllipsoidContactDetector detector;
   std::vector<fluidbed::contact::InteractionCoefficients> coefficients;  // (ntypes+1)^2
+  std::vector<fluidbed::contact::ModelConstants> constants;             // (ntypes+1)^2, init_one
   std::vector<double> max_bounding_radius;                              // per type
   double counted[NOUT];  // this rank's share of the cumulative counters
   bool profile;          // time detection and force model (pair_style keyword profile)
   double **omega;        // angular velocity of owned + ghost atoms, from angmom
   double *bounding;      // largest semi-axis of owned + ghost atoms (bounding-sphere test)
-  std::vector<fluidbed::contact::PreparedEllipsoid> prepared;  // owned + ghost, this step
+  int *prepared_index;   // owned + ghost: index into prepared, -1 for a sphere (closed forms)
+  std::vector<fluidbed::contact::PreparedEllipsoid> prepared;  // the non-spheres, this step
   int nmax_omega;
 
   class FixDummy *fix_dummy;
@@ -63,6 +65,7 @@ class PairFluidbedHertzEllipsoid : public Pair {
   void allocate();
   fluidbed::contact::InteractionCoefficients &coeff_of(int i, int j);
   void update_per_atom_kinematics();
+  template <bool PROFILE> void compute_pairs();
 };
 
 }    // namespace LAMMPS_NS

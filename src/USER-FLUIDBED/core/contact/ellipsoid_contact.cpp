@@ -2,7 +2,6 @@
 // formulation (penetration depth as the minimum over directions of the support-function overlap).
 #include "contact/ellipsoid_contact.h"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,82 +11,109 @@ namespace contact {
 
 namespace {
 
-using Eigen::Matrix2d;
-using Eigen::Matrix3d;
-using Eigen::Vector2d;
-using Eigen::Vector3d;
+// ---- small fixed-size algebra on plain arrays (the search runs per near pair and step) ----------
+inline double dot3(const Vec3 &a, const Vec3 &b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec3 cross3(const Vec3 &a, const Vec3 &b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+inline Vec3 normalized(const Vec3 &v) {
+  const double inv = 1.0 / std::sqrt(dot3(v, v));
+  return {v[0] * inv, v[1] * inv, v[2] * inv};
+}
+// m v for a packed symmetric matrix (xx, yy, zz, xy, xz, yz)
+inline Vec3 sym_mul(const double *m, const Vec3 &v) {
+  return {m[0] * v[0] + m[3] * v[1] + m[4] * v[2], m[3] * v[0] + m[1] * v[1] + m[5] * v[2],
+          m[4] * v[0] + m[5] * v[1] + m[2] * v[2]};
+}
 
-Vector3d to_eigen(const Vec3 &v) { return Vector3d(v[0], v[1], v[2]); }
-Vec3 to_array(const Vector3d &v) { return Vec3{v[0], v[1], v[2]}; }
-
-// Rotation matrix (body -> lab) of the unit quaternion (w, x, y, z).
-Matrix3d rotation_matrix(const Quat &q) {
+// Rotation matrix (body -> lab, row-major) of the unit quaternion (w, x, y, z).
+void rotation_matrix(const Quat &q, double *r) {
   const double w = q[0], x = q[1], y = q[2], z = q[3];
-  Matrix3d r;
-  r << w * w + x * x - y * y - z * z, 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),
-      2.0 * (x * y + w * z), w * w - x * x + y * y - z * z, 2.0 * (y * z - w * x),
-      2.0 * (x * z - w * y), 2.0 * (y * z + w * x), w * w - x * x - y * y + z * z;
-  return r;
+  r[0] = w * w + x * x - y * y - z * z;
+  r[1] = 2.0 * (x * y - w * z);
+  r[2] = 2.0 * (x * z + w * y);
+  r[3] = 2.0 * (x * y + w * z);
+  r[4] = w * w - x * x + y * y - z * z;
+  r[5] = 2.0 * (y * z - w * x);
+  r[6] = 2.0 * (x * z - w * y);
+  r[7] = 2.0 * (y * z + w * x);
+  r[8] = w * w - x * x - y * y + z * z;
+}
+
+// packed R diag(s) R^T
+void rotate_diagonal(const double *r, const double *s, double *m) {
+  auto entry = [&](int i, int j) {
+    return r[3 * i] * s[0] * r[3 * j] + r[3 * i + 1] * s[1] * r[3 * j + 1] +
+           r[3 * i + 2] * s[2] * r[3 * j + 2];
+  };
+  m[0] = entry(0, 0);
+  m[1] = entry(1, 1);
+  m[2] = entry(2, 2);
+  m[3] = entry(0, 1);
+  m[4] = entry(0, 2);
+  m[5] = entry(1, 2);
 }
 
 bool semi_axes_equal(const Vec3 &s) { return s[0] == s[1] && s[1] == s[2]; }
 
-// Eigen view (no copy) of a PreparedEllipsoid's row-major matrices.
-using RowMatrix3d = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
-struct Body {
-  Vector3d centre;
-  Eigen::Map<const RowMatrix3d> rot;
-  Eigen::Map<const RowMatrix3d> shape;    // M = R diag(a^2) R^T
-  Eigen::Map<const RowMatrix3d> inverse;  // Q = M^-1 = R diag(a^-2) R^T
-  explicit Body(const PreparedEllipsoid &p)
-      : centre(p.centre[0], p.centre[1], p.centre[2]), rot(p.rot), shape(p.shape),
-        inverse(p.inverse) {}
+// Orthonormal basis (e1, e2) of the plane normal to the unit vector n.
+inline void tangent_basis(const Vec3 &n, Vec3 &e1, Vec3 &e2) {
+  const int k = std::fabs(n[0]) < 0.6 ? 0 : std::fabs(n[1]) < 0.6 ? 1 : 2;  // helper axis e_k
+  Vec3 t{-n[k] * n[0], -n[k] * n[1], -n[k] * n[2]};  // e_k - (e_k.n) n
+  t[k] += 1.0;
+  e1 = normalized(t);
+  e2 = cross3(n, e1);
+}
+
+// f(n) = sqrt(n M_A n) + sqrt(n M_B n) - n.d at one direction, with the quantities its gradient
+// g = M_A n / sqrt(n M_A n) + M_B n / sqrt(n M_B n) - d, its Hessian, the support points and
+// the curvatures reuse.
+struct Evaluation {
+  Vec3 n;
+  Vec3 man, mbn;  // M_A n, M_B n
+  double sa, sb;  // sqrt(n M_A n), sqrt(n M_B n)
+  double f;
+  Vec3 g;
+  Vec3 e1, e2;    // tangent basis at n
 };
 
-void to_row_major(const Matrix3d &r, double *m) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m[3 * i + j] = r(i, j);
-}
-
-// Orthonormal basis (e1, e2) of the plane normal to the unit vector n.
-void tangent_basis(const Vector3d &n, Vector3d &e1, Vector3d &e2) {
-  const Vector3d helper = std::fabs(n[0]) < 0.6 ? Vector3d(1, 0, 0)
-                          : std::fabs(n[1]) < 0.6 ? Vector3d(0, 1, 0)
-                                                  : Vector3d(0, 0, 1);
-  e1 = (helper - helper.dot(n) * n).normalized();
-  e2 = n.cross(e1);
-}
-
-// f(n) = sqrt(n M_A n) + sqrt(n M_B n) - n.d with gradient and Hessian in R^3.
 struct OverlapFunction {
-  const Eigen::Map<const RowMatrix3d> &ma, &mb;
-  const Vector3d &d;
+  const double *ma, *mb;
+  Vec3 d;
 
-  double value(const Vector3d &n) const {
-    return std::sqrt(n.dot(ma * n)) + std::sqrt(n.dot(mb * n)) - n.dot(d);
+  double value(const Vec3 &n) const {
+    return std::sqrt(dot3(n, sym_mul(ma, n))) + std::sqrt(dot3(n, sym_mul(mb, n))) - dot3(n, d);
   }
-  // value f and gradient g; keeps M_A n, M_B n and the square roots for the Hessian
-  struct Local {
-    Vector3d man, mbn;
-    double sa, sb;
-  };
-  void gradient(const Vector3d &n, double &f, Vector3d &g, Local &l) const {
-    l.man = ma * n;
-    l.mbn = mb * n;
-    l.sa = std::sqrt(n.dot(l.man));
-    l.sb = std::sqrt(n.dot(l.mbn));
-    f = l.sa + l.sb - n.dot(d);
-    g = l.man / l.sa + l.mbn / l.sb - d;
+  void evaluate(const Vec3 &n, Evaluation &e) const {
+    e.n = n;
+    e.man = sym_mul(ma, n);
+    e.mbn = sym_mul(mb, n);
+    e.sa = std::sqrt(dot3(n, e.man));
+    e.sb = std::sqrt(dot3(n, e.mbn));
+    e.f = e.sa + e.sb - dot3(n, d);
+    const double ia = 1.0 / e.sa, ib = 1.0 / e.sb;
+    for (int k = 0; k < 3; ++k) e.g[k] = e.man[k] * ia + e.mbn[k] * ib - d[k];
   }
-  Matrix3d hessian(const Local &l) const {
-    return ma / l.sa - l.man * l.man.transpose() / (l.sa * l.sa * l.sa) + mb / l.sb -
-           l.mbn * l.mbn.transpose() / (l.sb * l.sb * l.sb);
+  // reduced Hessian E^T H E - f I of F(u, v) = f(normalize(n + u e1 + v e2)) at u = v = 0, with
+  // H = M_A / s_A - (M_A n)(M_A n)^T / s_A^3 + (same for B); packed (11, 12, 22)
+  void reduced_hessian(const Evaluation &e, double &h11, double &h12, double &h22) const {
+    const Vec3 ae1 = sym_mul(ma, e.e1), ae2 = sym_mul(ma, e.e2);
+    const Vec3 be1 = sym_mul(mb, e.e1), be2 = sym_mul(mb, e.e2);
+    const double ia = 1.0 / e.sa, ib = 1.0 / e.sb;
+    const double ia3 = ia * ia * ia, ib3 = ib * ib * ib;
+    const double p1 = dot3(e.e1, e.man), p2 = dot3(e.e2, e.man);
+    const double q1 = dot3(e.e1, e.mbn), q2 = dot3(e.e2, e.mbn);
+    h11 = dot3(e.e1, ae1) * ia - p1 * p1 * ia3 + dot3(e.e1, be1) * ib - q1 * q1 * ib3 - e.f;
+    h12 = dot3(e.e1, ae2) * ia - p1 * p2 * ia3 + dot3(e.e1, be2) * ib - q1 * q2 * ib3;
+    h22 = dot3(e.e2, ae2) * ia - p2 * p2 * ia3 + dot3(e.e2, be2) * ib - q2 * q2 * ib3 - e.f;
   }
 };
 
 struct SearchResult {
-  Vector3d normal;
+  Evaluation at;       // the last evaluation (valid if evaluated)
+  bool evaluated = false;
   double overlap = std::numeric_limits<double>::infinity();
+  Vec3 normal{0.0, 0.0, 0.0};
   bool converged = false;
   bool separated = false;
   int iterations = 0;
@@ -96,97 +122,98 @@ struct SearchResult {
 // Newton's method for min f(n) on the unit sphere, in the tangent plane at the current iterate:
 // F(u, v) = f(normalize(n + u e1 + v e2)) has gradient (e1.g, e2.g) and Hessian
 // E^T H E - f(n) I at u = v = 0 (f is positively homogeneous of degree 1).
-SearchResult newton_on_sphere(const OverlapFunction &fn, const Vector3d &start, double scale,
+SearchResult newton_on_sphere(const OverlapFunction &fn, const Vec3 &start, double scale,
                               const DetectionSettings &settings) {
   SearchResult r;
-  Vector3d n = start.normalized();
-  double f = 0.0;
-  Vector3d g;
+  Vec3 n = normalized(start);
   const double tol = settings.gradient_tolerance * scale;
-  bool have_value = false;
+  Evaluation &e = r.at;
   for (int it = 0; it < settings.max_iterations; ++it) {
-    OverlapFunction::Local local;
-    fn.gradient(n, f, g, local);
-    have_value = true;
+    fn.evaluate(n, e);
+    r.evaluated = true;
     r.iterations = it + 1;
-    if (f < 0.0) {  // a separating direction: no contact
+    if (e.f < 0.0) {  // a separating direction: no contact
       r.separated = true;
       r.normal = n;
-      r.overlap = f;
+      r.overlap = e.f;
       return r;
     }
-    Vector3d e1, e2;
-    tangent_basis(n, e1, e2);
-    const Vector2d gt(e1.dot(g), e2.dot(g));
-    if (gt.norm() <= tol) {
+    tangent_basis(n, e.e1, e.e2);
+    const double gt0 = dot3(e.e1, e.g), gt1 = dot3(e.e2, e.g);
+    const double gnorm = std::sqrt(gt0 * gt0 + gt1 * gt1);
+    if (gnorm <= tol) {
       r.converged = true;
       break;
     }
-    const Matrix3d h = fn.hessian(local);
-    Matrix2d hr;
-    hr << e1.dot(h * e1) - f, e1.dot(h * e2), e2.dot(h * e1), e2.dot(h * e2) - f;
-    Vector2d step;
-    const double det = hr.determinant();
-    const bool newton_step = det > 0.0 && hr.trace() > 0.0;
-    if (newton_step) {
-      step = -hr.inverse() * gt;
-    } else {
-      step = -gt / scale;  // gradient step, ~ one radian per unit of the scale
+    double h11, h12, h22;
+    fn.reduced_hessian(e, h11, h12, h22);
+    const double det = h11 * h22 - h12 * h12;
+    const bool newton_step = det > 0.0 && h11 + h22 > 0.0;
+    double s0, s1;
+    if (newton_step) {  // -H^-1 g
+      s0 = -(h22 * gt0 - h12 * gt1) / det;
+      s1 = -(h11 * gt1 - h12 * gt0) / det;
+    } else {  // gradient step, ~ one radian per unit of the scale
+      s0 = -gt0 / scale;
+      s1 = -gt1 / scale;
     }
     const double max_step = 0.5;  // radians
-    if (step.norm() > max_step) step *= max_step / step.norm();
+    double snorm = std::sqrt(s0 * s0 + s1 * s1);
+    if (snorm > max_step) {
+      s0 *= max_step / snorm;
+      s1 *= max_step / snorm;
+      snorm = max_step;
+    }
     // close to the minimum the decrease of f falls below its round-off before the gradient
     // reaches the tolerance: take small Newton steps without the line search (quadratic
     // convergence of the gradient)
-    if (newton_step && step.norm() < 1e-2) {
-      n = (n + step[0] * e1 + step[1] * e2).normalized();
-      have_value = false;
+    if (newton_step && snorm < 1e-2) {
+      n = normalized(Vec3{n[0] + s0 * e.e1[0] + s1 * e.e2[0], n[1] + s0 * e.e1[1] + s1 * e.e2[1],
+                          n[2] + s0 * e.e1[2] + s1 * e.e2[2]});
+      r.evaluated = false;
       continue;
     }
     // backtracking (Armijo) line search
-    const double slope = gt.dot(step);
+    const double slope = gt0 * s0 + gt1 * s1;
     bool accepted = false;
     for (double t = 1.0; t > 1e-12; t *= 0.5) {
-      const Vector3d trial = (n + t * (step[0] * e1 + step[1] * e2)).normalized();
+      const Vec3 trial = normalized(Vec3{n[0] + t * (s0 * e.e1[0] + s1 * e.e2[0]),
+                                         n[1] + t * (s0 * e.e1[1] + s1 * e.e2[1]),
+                                         n[2] + t * (s0 * e.e1[2] + s1 * e.e2[2])});
       const double ftrial = fn.value(trial);
-      if (ftrial <= f + 1e-4 * t * slope) {
+      if (ftrial <= e.f + 1e-4 * t * slope) {
         n = trial;
         accepted = true;
         break;
       }
     }
-    have_value = false;
+    r.evaluated = false;
     if (!accepted) {
       // no decrease representable in floating point: converged if the gradient is tiny
-      r.converged = gt.norm() <= 1e-8 * scale;
-      have_value = true;
+      r.converged = gnorm <= 1e-8 * scale;
+      r.evaluated = true;  // e is still the evaluation at n
       break;
     }
   }
   r.normal = n;
-  r.overlap = have_value ? f : fn.value(n);
+  if (!r.evaluated) {  // iteration limit reached after a step: evaluate the last iterate
+    fn.evaluate(n, e);
+    tangent_basis(n, e.e1, e.e2);
+    r.evaluated = true;
+  }
+  r.overlap = e.f;
   if (r.overlap < 0.0) r.separated = true;
   return r;
 }
 
-// The contact radius R* = 1/sqrt(det(K_A + K_B)) from the curvature tensors at the support points
-// of direction n (A) and -n (B); a null b means a plane (zero curvature).
-double contact_radius(const Body &a, const Body *b, const Vector3d &n) {
-  Vector3d e1, e2;
-  tangent_basis(n, e1, e2);
-  auto curvature = [&](const Body &body, Matrix2d &k) {
-    const double s = std::sqrt(n.dot(body.shape * n));
-    k << e1.dot(body.inverse * e1), e1.dot(body.inverse * e2), e2.dot(body.inverse * e1),
-        e2.dot(body.inverse * e2);
-    k *= s;
-  };
-  Matrix2d k, kb;
-  curvature(a, k);
-  if (b) {
-    curvature(*b, kb);
-    k += kb;
-  }
-  return 1.0 / std::sqrt(k.determinant());
+// The curvature tensor K = sqrt(n^T M n) E^T Q E (packed 11, 12, 22) at the support point of
+// direction n, with s = sqrt(n^T M n) and the tangent basis (e1, e2) at n.
+inline void curvature(const double *inverse, double s, const Vec3 &e1, const Vec3 &e2, double &k11,
+                      double &k12, double &k22) {
+  const Vec3 qe1 = sym_mul(inverse, e1), qe2 = sym_mul(inverse, e2);
+  k11 = s * dot3(e1, qe1);
+  k12 = s * dot3(e1, qe2);
+  k22 = s * dot3(e2, qe2);
 }
 
 }  // namespace
@@ -196,21 +223,22 @@ PreparedEllipsoid prepare(const EllipsoidPose &p) {
   out.centre = p.centre;
   out.sphere = semi_axes_equal(p.semi);
   out.bound = std::max(p.semi[0], std::max(p.semi[1], p.semi[2]));
+  out.inner = std::min(p.semi[0], std::min(p.semi[1], p.semi[2]));
   if (out.sphere) {  // orientation-free: M = a^2 I, Q = I / a^2 (R is not needed)
     const double a2 = p.semi[0] * p.semi[0];
-    for (int k = 0; k < 9; ++k) out.rot[k] = out.shape[k] = out.inverse[k] = 0.0;
+    for (int k = 0; k < 9; ++k) out.rot[k] = (k % 4 == 0) ? 1.0 : 0.0;
     for (int k = 0; k < 3; ++k) {
-      out.rot[4 * k] = 1.0;
-      out.shape[4 * k] = a2;
-      out.inverse[4 * k] = 1.0 / a2;
+      out.shape[k] = a2;
+      out.inverse[k] = 1.0 / a2;
+      out.shape[3 + k] = out.inverse[3 + k] = 0.0;
     }
     return out;
   }
-  const Matrix3d rot = rotation_matrix(p.quat);
-  const Vector3d a2(p.semi[0] * p.semi[0], p.semi[1] * p.semi[1], p.semi[2] * p.semi[2]);
-  to_row_major(rot, out.rot);
-  to_row_major(rot * a2.asDiagonal() * rot.transpose(), out.shape);
-  to_row_major(rot * a2.cwiseInverse().asDiagonal() * rot.transpose(), out.inverse);
+  rotation_matrix(p.quat, out.rot);
+  const double a2[3] = {p.semi[0] * p.semi[0], p.semi[1] * p.semi[1], p.semi[2] * p.semi[2]};
+  const double inv_a2[3] = {1.0 / a2[0], 1.0 / a2[1], 1.0 / a2[2]};
+  rotate_diagonal(out.rot, a2, out.shape);
+  rotate_diagonal(out.rot, inv_a2, out.inverse);
   return out;
 }
 
@@ -226,42 +254,34 @@ ContactGeometry EllipsoidContactDetector::detect(const EllipsoidPose &pa, const 
 ContactGeometry EllipsoidContactDetector::detect(const PreparedEllipsoid &pa,
                                                  const PreparedEllipsoid &pb,
                                                  const Vec3 *warm_normal) {
-  const Vector3d d = to_eigen(pb.centre) - to_eigen(pa.centre);
-  const double dist = d.norm();
+  const Vec3 d{pb.centre[0] - pa.centre[0], pb.centre[1] - pa.centre[1],
+               pb.centre[2] - pa.centre[2]};
+  const double dist = std::sqrt(dot3(d, d));
   const double ra = pa.bound, rb = pb.bound;
   if (dist >= ra + rb) return ContactGeometry();
   ++counters_.calls;
 
-  const Vector3d centre_line = dist > 0.0 ? Vector3d(d / dist) : Vector3d(0, 0, 1);
-  if (pa.sphere && pb.sphere) {
-    // two spheres: closed form, R* = R1 R2 / (R1 + R2)
-    const double delta = ra + rb - dist;
-    if (delta <= 0.0) return ContactGeometry();
-    const Vector3d sa = to_eigen(pa.centre) + ra * centre_line;
-    const Vector3d sb = to_eigen(pb.centre) - rb * centre_line;
-    // fields in declaration order: touching, overlap, normal, point, surface_a, surface_b, R*, iterations
-    return ContactGeometry{true,         delta,        to_array(centre_line), to_array(0.5 * (sa + sb)),
-                           to_array(sa), to_array(sb), ra * rb / (ra + rb),   0};
+  ContactGeometry out;
+  if (pa.sphere && pb.sphere && settings_.sphere_closed_form) {
+    sphere_contact(pa.centre, ra, pb.centre, rb, out);  // closed form, R* = R1 R2 / (R1 + R2)
+    return out;
   }
 
-  ContactGeometry out;
-  const Body a(pa), b(pb);
-  const OverlapFunction fn{a.shape, b.shape, d};
+  const Vec3 centre_line = dist > 0.0 ? Vec3{d[0] / dist, d[1] / dist, d[2] / dist}
+                                      : Vec3{0.0, 0.0, 1.0};
+  const OverlapFunction fn{pa.shape, pb.shape, d};
   const double scale = std::max(ra, rb);
 
   bool warm = false;
-  Vector3d start = centre_line;
-  if (warm_normal) {
-    const Vector3d w = to_eigen(*warm_normal);
-    if (w.squaredNorm() > 0.25) {
-      start = w;
-      warm = true;
-    }
+  Vec3 start = centre_line;
+  if (warm_normal && dot3(*warm_normal, *warm_normal) > 0.25) {
+    start = *warm_normal;
+    warm = true;
   }
   ++counters_.newton_runs;
   SearchResult best = newton_on_sphere(fn, start, scale, settings_);
   if (best.separated) {
-    out.normal = to_array(best.normal);
+    out.normal = best.normal;
     return out;
   }
 
@@ -270,16 +290,16 @@ ContactGeometry EllipsoidContactDetector::detect(const PreparedEllipsoid &pa,
     if (!warm) ++counters_.multistarts;
     // candidate starts: the body axes of both bodies (towards the partner) and the surface normals
     // where the centre line leaves A and enters B
-    Vector3d candidates[9];
+    Vec3 candidates[9];
     int nc = 0;
     for (int k = 0; k < 3; ++k) {
-      for (const Body *body : {&a, &b}) {
-        Vector3d axis = body->rot.col(k);
-        candidates[nc++] = axis.dot(d) >= 0.0 ? axis : Vector3d(-axis);
+      for (const PreparedEllipsoid *body : {&pa, &pb}) {
+        const Vec3 axis{body->rot[k], body->rot[3 + k], body->rot[6 + k]};
+        candidates[nc++] = dot3(axis, d) >= 0.0 ? axis : Vec3{-axis[0], -axis[1], -axis[2]};
       }
     }
-    candidates[nc++] = (a.inverse * centre_line).normalized();
-    candidates[nc++] = (b.inverse * centre_line).normalized();
+    candidates[nc++] = normalized(sym_mul(pa.inverse, centre_line));
+    candidates[nc++] = normalized(sym_mul(pb.inverse, centre_line));
     candidates[nc++] = centre_line;
     if (!best.converged) best.overlap = std::numeric_limits<double>::infinity();
     SearchResult best_any = best;
@@ -287,7 +307,7 @@ ContactGeometry EllipsoidContactDetector::detect(const PreparedEllipsoid &pa,
       ++counters_.newton_runs;
       const SearchResult r = newton_on_sphere(fn, candidates[c], scale, settings_);
       if (r.separated) {
-        out.normal = to_array(r.normal);
+        out.normal = r.normal;
         return out;
       }
       if (r.converged && (!best.converged || r.overlap < best.overlap)) best = r;
@@ -299,19 +319,25 @@ ContactGeometry EllipsoidContactDetector::detect(const PreparedEllipsoid &pa,
     }
   }
 
-  const Vector3d n = best.normal;
   const double delta = best.overlap;
   if (!(delta > 0.0)) return out;
-  const Vector3d man = a.shape * n, mbn = b.shape * n;
-  const Vector3d sa = a.centre + man / std::sqrt(n.dot(man));
-  const Vector3d sb = b.centre - mbn / std::sqrt(n.dot(mbn));
+  // the search's last evaluation is at the minimiser: support points x_A(n) = c_A + M_A n / s_A,
+  // x_B(-n) = c_B - M_B n / s_B, and the curvatures at them
+  const Evaluation &e = best.at;
   out.touching = true;
   out.overlap = delta;
-  out.normal = to_array(n);
-  out.surface_a = to_array(sa);
-  out.surface_b = to_array(sb);
-  out.point = to_array(0.5 * (sa + sb));
-  out.contact_radius = contact_radius(a, &b, n);
+  out.normal = e.n;
+  for (int k = 0; k < 3; ++k) {
+    out.surface_a[k] = pa.centre[k] + e.man[k] / e.sa;
+    out.surface_b[k] = pb.centre[k] - e.mbn[k] / e.sb;
+    out.point[k] = 0.5 * (out.surface_a[k] + out.surface_b[k]);
+  }
+  // R* = 1/sqrt(det(K_A + K_B)) (Johnson, Sec. 4.1), both curvatures in the tangent basis at n
+  double a11, a12, a22, b11, b12, b22;
+  curvature(pa.inverse, e.sa, e.e1, e.e2, a11, a12, a22);
+  curvature(pb.inverse, e.sb, e.e1, e.e2, b11, b12, b22);
+  const double k11 = a11 + b11, k12 = a12 + b12, k22 = a22 + b22;
+  out.contact_radius = 1.0 / std::sqrt(k11 * k22 - k12 * k12);
   out.iterations = best.iterations;
   return out;
 }
@@ -320,35 +346,41 @@ ContactGeometry EllipsoidContactDetector::detect_plane(const EllipsoidPose &pa,
                                                        const Vec3 &plane_point,
                                                        const Vec3 &wall_normal) {
   ContactGeometry out;
-  const Vector3d m = to_eigen(wall_normal);
-  const Vector3d c = to_eigen(pa.centre);
-  const double height = (c - to_eigen(plane_point)).dot(m);  // centre above the plane
+  const Vec3 &m = wall_normal;
+  const Vec3 &c = pa.centre;
+  const Vec3 rel{c[0] - plane_point[0], c[1] - plane_point[1], c[2] - plane_point[2]};
+  const double height = dot3(rel, m);  // centre above the plane
   const double rbound = bounding_radius(pa);
   if (height >= rbound) return out;
   ++counters_.calls;
-  Vector3d sa;
+  Vec3 sa;
   double reach, rstar;
   if (semi_axes_equal(pa.semi)) {
     reach = rbound;
-    sa = c - rbound * m;
+    for (int k = 0; k < 3; ++k) sa[k] = c[k] - rbound * m[k];
     rstar = rbound;  // sphere on a plane: R* = R
   } else {
     const PreparedEllipsoid prepared = prepare(pa);
-    const Body a(prepared);
-    const Vector3d mm = a.shape * m;
-    reach = std::sqrt(m.dot(mm));  // support distance of the ellipsoid along -m
-    sa = c - mm / reach;
-    rstar = contact_radius(a, nullptr, -m);
+    const Vec3 mm = sym_mul(prepared.shape, m);
+    reach = std::sqrt(dot3(m, mm));  // support distance of the ellipsoid along -m
+    for (int k = 0; k < 3; ++k) sa[k] = c[k] - mm[k] / reach;
+    // R* = 1/sqrt(det K) at the support point of direction -m (the plane has no curvature)
+    Vec3 e1, e2;
+    tangent_basis(Vec3{-m[0], -m[1], -m[2]}, e1, e2);
+    double k11, k12, k22;
+    curvature(prepared.inverse, reach, e1, e2, k11, k12, k22);
+    rstar = 1.0 / std::sqrt(k11 * k22 - k12 * k12);
   }
   const double delta = reach - height;
   if (delta <= 0.0) return out;
-  const Vector3d sb = sa + delta * m;  // projection onto the plane
   out.touching = true;
   out.overlap = delta;
-  out.normal = to_array(-m);
-  out.surface_a = to_array(sa);
-  out.surface_b = to_array(sb);
-  out.point = to_array(0.5 * (sa + sb));
+  out.normal = Vec3{-m[0], -m[1], -m[2]};
+  for (int k = 0; k < 3; ++k) {
+    out.surface_a[k] = sa[k];
+    out.surface_b[k] = sa[k] + delta * m[k];  // projection onto the plane
+    out.point[k] = 0.5 * (out.surface_a[k] + out.surface_b[k]);
+  }
   out.contact_radius = rstar;
   return out;
 }

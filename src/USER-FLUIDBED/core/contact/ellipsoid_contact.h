@@ -33,6 +33,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 
 namespace fluidbed {
 namespace contact {
@@ -61,18 +62,75 @@ struct ContactGeometry {
 };
 
 // An ellipsoid with the matrices the detection needs, computed once per particle and step
-// (a particle takes part in several contacts): rotation R (row-major), M = R diag(a^2) R^T and
-// Q = M^-1.
+// (a particle takes part in several contacts): M = R diag(a^2) R^T and Q = M^-1, both symmetric
+// and stored packed as (xx, yy, zz, xy, xz, yz), and the rotation R (row-major, its columns are
+// the body axes in the lab frame; only the multi-start of a new contact reads it).
 struct PreparedEllipsoid {
-  // centre, bound and sphere first: all a sphere-sphere test reads, in one cache line
+  // all a search iteration reads first: centre, bounds, M and Q (the first 128 bytes)
   Vec3 centre{0.0, 0.0, 0.0};
-  double bound = 0.0;   // largest semi-axis
+  double bound = 0.0;   // largest semi-axis (radius of the circumscribed sphere)
+  double shape[6];      // M, packed symmetric
+  double inverse[6];    // Q = M^-1, packed symmetric
+  double inner = 0.0;   // smallest semi-axis (radius of the inscribed sphere)
   bool sphere = false;  // all semi-axes equal: closed forms
   double rot[9];
-  double shape[9];
-  double inverse[9];
 };
 PreparedEllipsoid prepare(const EllipsoidPose &pose);
+
+// Closed form for two spheres (radii ra, rb): normal along the centre line, delta = ra + rb - |d|,
+// surface points c_A + ra n and c_B - rb n, contact point their midpoint, R* = ra rb / (ra + rb).
+// Not touching (delta <= 0): the empty geometry (zero normal). The detector uses it for sphere
+// pairs, and pair fluidbed/hertz/ellipsoid calls it directly when both atoms are spheres.
+inline bool sphere_contact(const Vec3 &ca, double ra, const Vec3 &cb, double rb,
+                           ContactGeometry &out) {
+  const double d0 = cb[0] - ca[0], d1 = cb[1] - ca[1], d2 = cb[2] - ca[2];
+  const double dist = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+  const double delta = ra + rb - dist;
+  if (!(delta > 0.0)) return false;
+  Vec3 n{0.0, 0.0, 1.0};
+  if (dist > 0.0) n = Vec3{d0 / dist, d1 / dist, d2 / dist};
+  out.touching = true;
+  out.overlap = delta;
+  out.normal = n;
+  for (int k = 0; k < 3; ++k) {
+    out.surface_a[k] = ca[k] + ra * n[k];
+    out.surface_b[k] = cb[k] - rb * n[k];
+    out.point[k] = 0.5 * (out.surface_a[k] + out.surface_b[k]);
+  }
+  out.contact_radius = ra * rb / (ra + rb);
+  out.iterations = 0;
+  return true;
+}
+
+// Cheap classifications of a pair before the Newton search (exact tests, no tolerance):
+//  * certainly apart: the circumscribed spheres are apart (|d| >= bound_A + bound_B), or the
+//    centre line is a separating axis, f(d/|d|) = h_A(n) + h_B(-n) - |d| < 0 (the support-function
+//    overlap along one direction; the penetration depth is the minimum over all directions);
+//  * certainly touching: the inscribed spheres overlap (|d| < inner_A + inner_B).
+// Neither is a substitute for the search on a touching pair (its geometry is still needed).
+inline double support_overlap(const PreparedEllipsoid &a, const PreparedEllipsoid &b,
+                              const Vec3 &n, const Vec3 &d) {
+  auto quad = [&n](const double *m) {
+    return m[0] * n[0] * n[0] + m[1] * n[1] * n[1] + m[2] * n[2] * n[2] +
+           2.0 * (m[3] * n[0] * n[1] + m[4] * n[0] * n[2] + m[5] * n[1] * n[2]);
+  };
+  return std::sqrt(quad(a.shape)) + std::sqrt(quad(b.shape)) -
+         (n[0] * d[0] + n[1] * d[1] + n[2] * d[2]);
+}
+inline bool certainly_apart(const PreparedEllipsoid &a, const PreparedEllipsoid &b) {
+  const Vec3 d{b.centre[0] - a.centre[0], b.centre[1] - a.centre[1], b.centre[2] - a.centre[2]};
+  const double dist = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  if (dist >= a.bound + b.bound) return true;
+  if (!(dist > 0.0)) return false;
+  const Vec3 n{d[0] / dist, d[1] / dist, d[2] / dist};
+  return support_overlap(a, b, n, d) < 0.0;
+}
+inline bool certainly_touching(const PreparedEllipsoid &a, const PreparedEllipsoid &b) {
+  const double d0 = b.centre[0] - a.centre[0], d1 = b.centre[1] - a.centre[1],
+               d2 = b.centre[2] - a.centre[2];
+  const double reach = a.inner + b.inner;
+  return d0 * d0 + d1 * d1 + d2 * d2 < reach * reach;
+}
 
 struct DetectionCounters {
   long long calls = 0;          // pairs passing the bounding-sphere test
@@ -87,6 +145,8 @@ struct DetectionSettings {
   // converged when |tangential gradient of f| < gradient_tolerance * (largest semi-axis of the pair)
   double gradient_tolerance = 1e-10;
   int max_iterations = 50;  // per start
+  // closed forms for sphere pairs (off only in tests: the general search then runs on spheres)
+  bool sphere_closed_form = true;
 };
 
 class EllipsoidContactDetector {

@@ -6,32 +6,8 @@
 namespace fluidbed {
 namespace contact {
 
-namespace {
-
-Vec3 add(const Vec3 &a, const Vec3 &b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 sub(const Vec3 &a, const Vec3 &b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 scale(double s, const Vec3 &a) { return {s * a[0], s * a[1], s * a[2]}; }
-double dot(const Vec3 &a, const Vec3 &b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double norm(const Vec3 &a) { return std::sqrt(dot(a, a)); }
-Vec3 cross(const Vec3 &a, const Vec3 &b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-// Rotate the stored tangential displacement into the current tangent plane, keeping its length
-// (Luding 2008, Granular Matter 10:235, Eq. 17; as LAMMPS pair granular). LAMMPS skips the
-// update when the normal part is negligible against the Coulomb limit; `always` ignores that test.
-void rotate_into_tangent_plane(double *h, const Vec3 &n, bool always, double normal_stiffness,
-                               double coulomb_limit) {
-  const double along = h[0] * n[0] + h[1] * n[1] + h[2] * n[2];
-  if (!always && !(std::fabs(along) * normal_stiffness > 1e-10 * coulomb_limit)) return;
-  const double before = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-  for (int k = 0; k < 3; ++k) h[k] -= along * n[k];
-  const double after = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-  const double factor = after > 0.0 ? before / after : 0.0;
-  for (int k = 0; k < 3; ++k) h[k] *= factor;
-}
-
-}  // namespace
+using detail::dot;
+using detail::scale;
 
 double effective_modulus(double e, double nu) { return e / (2.0 * (1.0 - nu * nu)); }
 
@@ -69,7 +45,7 @@ double mindlin_tangential_stiffness(double gstar, double rstar, double delta) {
 }
 
 Vec3 rolling_friction_torque(double mu_r, double fcn, const Vec3 &w) {
-  const double wm = norm(w);
+  const double wm = std::sqrt(dot(w, w));
   if (mu_r == 0.0 || wm == 0.0) return {0.0, 0.0, 0.0};
   return scale(-mu_r * fcn / wm, w);
 }
@@ -84,94 +60,20 @@ const char *invalid_coefficient(const InteractionCoefficients &c) {
   return nullptr;
 }
 
+ModelConstants model_constants(const InteractionCoefficients &c) {
+  ModelConstants m;
+  m.coeff = c;
+  m.estar = effective_modulus(c.youngs_modulus, c.poisson_ratio);
+  m.gstar = effective_shear_modulus(c.youngs_modulus, c.poisson_ratio);
+  m.hertz_factor = 4.0 / 3.0 * m.estar;  // as in hertz_normal_force
+  m.dt_max_factor = c.friction * (2.0 - c.poisson_ratio) / (2.0 * (1.0 - c.poisson_ratio));
+  return m;
+}
+
 ContactForces HertzMindlinModel::evaluate(const ContactGeometry &g, const ContactKinematics &k,
                                           const InteractionCoefficients &c, double dt,
                                           double *h, bool update_history) const {
-  ContactForces out;
-  const Vec3 &n = g.normal;
-  const double delta = g.overlap;
-  const double rstar = g.contact_radius;
-
-  // lever arms from the centres: to the contact point (thesis) or to the own surface point
-  const Vec3 lever_i_contact = sub(g.point, k.x_i);
-  const Vec3 lever_j_contact = k.wall ? Vec3{0, 0, 0} : sub(g.point, k.x_j);
-  const bool lammps = options_.lever == LeverConvention::LammpsGranular;
-  const Vec3 lever_i_velocity = lammps ? sub(g.surface_a, k.x_i) : lever_i_contact;
-  const Vec3 lever_j_velocity =
-      k.wall ? Vec3{0, 0, 0} : (lammps ? sub(g.surface_b, k.x_j) : lever_j_contact);
-  const Vec3 lever_i_torque = (lammps && k.wall) ? lever_i_velocity : lever_i_contact;
-
-  // relative velocity of i's material point at the contact with respect to j's
-  const Vec3 u_i = add(k.v_i, cross(k.omega_i, lever_i_velocity));
-  const Vec3 u_j = k.wall ? Vec3{0, 0, 0} : add(k.v_j, cross(k.omega_j, lever_j_velocity));
-  const Vec3 u = sub(u_i, u_j);
-  const double u_normal = dot(u, n);  // > 0: approaching
-  const Vec3 u_t = sub(u, scale(u_normal, n));
-
-  // normal force (magnitude along -n on i)
-  const double estar = effective_modulus(c.youngs_modulus, c.poisson_ratio);
-  const double f_elastic = hertz_normal_force(estar, rstar, delta);
-  const double eta_n = normal_damping_coefficient(c.normal_damping, options_.normal_damping_prefactor,
-                                                  k.meff, estar, rstar, delta);
-  const double f_normal = f_elastic + eta_n * u_normal;
-  out.normal_elastic = f_elastic;
-
-  // tangential force
-  Vec3 f_t{0.0, 0.0, 0.0};
-  if (options_.tangential == TangentialModel::Mindlin) {
-    const double gstar = effective_shear_modulus(c.youngs_modulus, c.poisson_ratio);
-    const double k_t = mindlin_tangential_stiffness(gstar, rstar, delta);
-    const double eta_t = c.tangential_damping * eta_n;
-    const double coulomb = c.friction * std::fabs(f_normal);
-    if (update_history) {
-      rotate_into_tangent_plane(h, n, false, k_t, coulomb);
-      for (int d = 0; d < 3; ++d) h[d] += u_t[d] * dt;
-    }
-    for (int d = 0; d < 3; ++d) f_t[d] = -k_t * h[d] - eta_t * u_t[d];
-    const double ft = norm(f_t);
-    if (ft > coulomb) {
-      out.sliding = true;
-      const double hm = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-      if (hm != 0.0) {
-        // as LAMMPS, the displacement is reset to the Coulomb limit even when not advancing
-        for (int d = 0; d < 3; ++d) h[d] = -(coulomb * f_t[d] / ft + eta_t * u_t[d]) / k_t;
-        f_t = scale(coulomb / ft, f_t);
-      } else {
-        f_t = {0.0, 0.0, 0.0};
-      }
-    }
-  } else if (c.friction > 0.0) {
-    if (update_history) {
-      rotate_into_tangent_plane(h, n, true, 0.0, 0.0);
-      for (int d = 0; d < 3; ++d) h[d] += u_t[d] * dt;
-    }
-    const double dt_max = langston_max_tangential_displacement(c.friction, c.poisson_ratio, delta);
-    const double hm = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-    const Vec3 direction = hm > 0.0 ? Vec3{h[0] / hm, h[1] / hm, h[2] / hm} : Vec3{0, 0, 0};
-    if (hm >= dt_max) {
-      // Coulomb sliding, f_t = -mu_s F_cn delta_t / |delta_t|; hold |delta_t| at delta_t,max
-      out.sliding = true;
-      f_t = scale(-c.friction * f_elastic, direction);
-      if (update_history)
-        for (int d = 0; d < 3; ++d) h[d] = dt_max * direction[d];
-    } else {
-      const double f_et = langston_tangential_elastic_force(c.friction, f_elastic, hm, dt_max);
-      const double eta_t = langston_tangential_damping_coefficient(
-          c.tangential_damping, c.friction, k.meff, f_elastic, hm, dt_max);
-      for (int d = 0; d < 3; ++d) f_t[d] = -f_et * direction[d] - eta_t * u_t[d];
-    }
-  } else if (update_history) {
-    h[0] = h[1] = h[2] = 0.0;
-  }
-
-  out.force_i = add(scale(-f_normal, n), f_t);
-
-  // torques: R_c x f (tangential and off-centre normal force) and rolling friction
-  const Vec3 w_rel = k.wall ? k.omega_i : sub(k.omega_i, k.omega_j);
-  const Vec3 m_roll = rolling_friction_torque(c.rolling_friction, f_elastic, w_rel);
-  out.torque_i = add(cross(lever_i_torque, out.force_i), m_roll);
-  if (!k.wall) out.torque_j = sub(cross(lever_j_contact, scale(-1.0, out.force_i)), m_roll);
-  return out;
+  return evaluate_contact(g, k, model_constants(c), options_, dt, h, update_history);
 }
 
 }  // namespace contact

@@ -29,6 +29,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 
 #include "contact/ellipsoid_contact.h"
 
@@ -96,6 +97,149 @@ struct ContactForces {
 // History per contact: the accumulated tangential displacement delta_t (lab frame, i relative to j).
 constexpr int kTangentialHistorySize = 3;
 
+// The material constants of one type pair that do not depend on the contact, computed once from
+// the coefficients (pair init_style / fix init) instead of per contact. Each is evaluated with the
+// same expression (and operation order) as the per-contact sub-model above, so that using them
+// changes no result bit: E*, G*, 4/3 E* (F_cn = (4/3 E*) sqrt(R* delta) delta) and the factor of
+// delta_t,max = [mu_s (2 - nu) / (2 (1 - nu))] delta_n.
+struct ModelConstants {
+  InteractionCoefficients coeff;
+  double estar = 0.0;          // E*
+  double gstar = 0.0;          // G*
+  double hertz_factor = 0.0;   // 4/3 E*
+  double dt_max_factor = 0.0;  // mu_s (2 - nu) / (2 (1 - nu))
+};
+ModelConstants model_constants(const InteractionCoefficients &coeff);
+
+namespace detail {
+inline Vec3 add(const Vec3 &a, const Vec3 &b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+inline Vec3 sub(const Vec3 &a, const Vec3 &b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline Vec3 scale(double s, const Vec3 &a) { return {s * a[0], s * a[1], s * a[2]}; }
+inline double dot(const Vec3 &a, const Vec3 &b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec3 cross(const Vec3 &a, const Vec3 &b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+// Rotate the stored tangential displacement into the current tangent plane, keeping its length
+// (Luding 2008, Granular Matter 10:235, Eq. 17; as LAMMPS pair granular). LAMMPS skips the
+// update when the normal part is negligible against the Coulomb limit; `always` ignores that test.
+inline void rotate_into_tangent_plane(double *h, const Vec3 &n, bool always,
+                                      double normal_stiffness, double coulomb_limit) {
+  const double along = h[0] * n[0] + h[1] * n[1] + h[2] * n[2];
+  if (!always && !(std::fabs(along) * normal_stiffness > 1e-10 * coulomb_limit)) return;
+  const double before = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+  for (int k = 0; k < 3; ++k) h[k] -= along * n[k];
+  const double after = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+  const double factor = after > 0.0 ? before / after : 0.0;
+  for (int k = 0; k < 3; ++k) h[k] *= factor;
+}
+}  // namespace detail
+
+// Forces and torques of one touching contact (the equations at the top of this file), with the
+// type pair's precomputed constants. Inline: the pair style and the wall fix call it once per
+// contact and step. history (kTangentialHistorySize values) is read and, if update_history,
+// advanced by one step dt (LAMMPS does not advance it during setup).
+inline ContactForces evaluate_contact(const ContactGeometry &g, const ContactKinematics &k,
+                                      const ModelConstants &mc, const ModelOptions &options,
+                                      double dt, double *h, bool update_history) {
+  using namespace detail;
+  const InteractionCoefficients &c = mc.coeff;
+  ContactForces out;
+  const Vec3 &n = g.normal;
+  const double delta = g.overlap;
+  const double rstar = g.contact_radius;
+
+  // lever arms from the centres: to the contact point (thesis) or to the own surface point
+  const Vec3 lever_i_contact = sub(g.point, k.x_i);
+  const Vec3 lever_j_contact = k.wall ? Vec3{0, 0, 0} : sub(g.point, k.x_j);
+  const bool lammps = options.lever == LeverConvention::LammpsGranular;
+  const Vec3 lever_i_velocity = lammps ? sub(g.surface_a, k.x_i) : lever_i_contact;
+  const Vec3 lever_j_velocity =
+      k.wall ? Vec3{0, 0, 0} : (lammps ? sub(g.surface_b, k.x_j) : lever_j_contact);
+  const Vec3 lever_i_torque = (lammps && k.wall) ? lever_i_velocity : lever_i_contact;
+
+  // relative velocity of i's material point at the contact with respect to j's
+  const Vec3 u_i = add(k.v_i, cross(k.omega_i, lever_i_velocity));
+  const Vec3 u_j = k.wall ? Vec3{0, 0, 0} : add(k.v_j, cross(k.omega_j, lever_j_velocity));
+  const Vec3 u = sub(u_i, u_j);
+  const double u_normal = dot(u, n);  // > 0: approaching
+  const Vec3 u_t = sub(u, scale(u_normal, n));
+
+  // normal force (magnitude along -n on i): F_cn = 4/3 E* sqrt(R* delta) delta,
+  // eta_n = c_n sqrt(P m E* sqrt(R* delta)); sqrt(R* delta) is shared
+  const double sqrt_rd = std::sqrt(rstar * delta);
+  const double f_elastic = mc.hertz_factor * sqrt_rd * delta;
+  const double eta_n =
+      c.normal_damping * std::sqrt(options.normal_damping_prefactor * k.meff * mc.estar * sqrt_rd);
+  const double f_normal = f_elastic + eta_n * u_normal;
+  out.normal_elastic = f_elastic;
+
+  // tangential force
+  Vec3 f_t{0.0, 0.0, 0.0};
+  if (options.tangential == TangentialModel::Mindlin) {
+    const double k_t = 8.0 * mc.gstar * sqrt_rd;  // k_t = 8 G* sqrt(R* delta)
+    const double eta_t = c.tangential_damping * eta_n;
+    const double coulomb = c.friction * std::fabs(f_normal);
+    if (update_history) {
+      rotate_into_tangent_plane(h, n, false, k_t, coulomb);
+      for (int d = 0; d < 3; ++d) h[d] += u_t[d] * dt;
+    }
+    for (int d = 0; d < 3; ++d) f_t[d] = -k_t * h[d] - eta_t * u_t[d];
+    const double ft = std::sqrt(dot(f_t, f_t));
+    if (ft > coulomb) {
+      out.sliding = true;
+      const double hm = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+      if (hm != 0.0) {
+        // as LAMMPS, the displacement is reset to the Coulomb limit even when not advancing
+        for (int d = 0; d < 3; ++d) h[d] = -(coulomb * f_t[d] / ft + eta_t * u_t[d]) / k_t;
+        f_t = scale(coulomb / ft, f_t);
+      } else {
+        f_t = {0.0, 0.0, 0.0};
+      }
+    }
+  } else if (c.friction > 0.0) {
+    if (update_history) {
+      rotate_into_tangent_plane(h, n, true, 0.0, 0.0);
+      for (int d = 0; d < 3; ++d) h[d] += u_t[d] * dt;
+    }
+    const double dt_max = mc.dt_max_factor * delta;  // delta_t,max
+    const double hm = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+    const Vec3 direction = hm > 0.0 ? Vec3{h[0] / hm, h[1] / hm, h[2] / hm} : Vec3{0, 0, 0};
+    if (hm >= dt_max) {
+      // Coulomb sliding, f_t = -mu_s F_cn delta_t / |delta_t|; hold |delta_t| at delta_t,max
+      out.sliding = true;
+      f_t = scale(-c.friction * f_elastic, direction);
+      if (update_history)
+        for (int d = 0; d < 3; ++d) h[d] = dt_max * direction[d];
+    } else {
+      // |delta_t| < delta_t,max: remaining = 1 - |delta_t|/delta_t,max, shared by
+      // F_ct = mu_s F_cn (1 - remaining^(3/2)) and eta_t = c_t sqrt(6 mu_s m F_cn sqrt(remaining)
+      // / delta_t,max) (the sub-models' min/max clamps are inactive here)
+      const double remaining = 1.0 - hm / dt_max;
+      const double sqrt_remaining = std::sqrt(remaining);
+      const double f_et = c.friction * f_elastic * (1.0 - remaining * sqrt_remaining);
+      const double eta_t = c.tangential_damping *
+                           std::sqrt(6.0 * c.friction * k.meff * f_elastic * sqrt_remaining / dt_max);
+      for (int d = 0; d < 3; ++d) f_t[d] = -f_et * direction[d] - eta_t * u_t[d];
+    }
+  } else if (update_history) {
+    h[0] = h[1] = h[2] = 0.0;
+  }
+
+  out.force_i = add(scale(-f_normal, n), f_t);
+
+  // torques: R_c x f (tangential and off-centre normal force) and rolling friction
+  // M_r = -mu_r F_cn w/|w|
+  const Vec3 w_rel = k.wall ? k.omega_i : sub(k.omega_i, k.omega_j);
+  Vec3 m_roll{0.0, 0.0, 0.0};
+  if (c.rolling_friction != 0.0) {
+    const double wm = std::sqrt(dot(w_rel, w_rel));
+    if (wm != 0.0) m_roll = scale(-c.rolling_friction * f_elastic / wm, w_rel);
+  }
+  out.torque_i = add(cross(lever_i_torque, out.force_i), m_roll);
+  if (!k.wall) out.torque_j = sub(cross(lever_j_contact, scale(-1.0, out.force_i)), m_roll);
+  return out;
+}
+
 class HertzMindlinModel {
  public:
   explicit HertzMindlinModel(ModelOptions options = ModelOptions()) : options_(options) {}
@@ -103,9 +247,16 @@ class HertzMindlinModel {
 
   // Forces and torques of one touching contact. history (kTangentialHistorySize values) is read
   // and, if update_history, advanced by one step dt (LAMMPS does not advance it during setup).
+  // This form derives the type pair's constants per call; the styles precompute them
+  // (model_constants) and call the second form.
   ContactForces evaluate(const ContactGeometry &geometry, const ContactKinematics &kin,
                          const InteractionCoefficients &coeff, double dt, double *history,
                          bool update_history) const;
+  ContactForces evaluate(const ContactGeometry &geometry, const ContactKinematics &kin,
+                         const ModelConstants &constants, double dt, double *history,
+                         bool update_history) const {
+    return evaluate_contact(geometry, kin, constants, options_, dt, history, update_history);
+  }
 
  private:
   ModelOptions options_;
