@@ -32,6 +32,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <cstdlib>
+#include <cstdio>
 
 using namespace LAMMPS_NS;
 namespace ct = fluidbed::contact;
@@ -65,6 +67,7 @@ PairFluidbedHertzEllipsoid::PairFluidbedHertzEllipsoid(LAMMPS *lmp) :
 PairFluidbedHertzEllipsoid::~PairFluidbedHertzEllipsoid()
 {
   if (copymode) return;
+  if (getenv("FBSTATS")) fprintf(stderr, "STATS calls %lld newton_runs %lld multistarts %lld iters %lld\n", detector.counters().calls, detector.counters().newton_runs, detector.counters().multistarts, detector.counters().iterations);
   delete[] pvector;
   if (!fix_history)
     modify->delete_fix("NEIGH_HISTORY_FBHE_DUMMY" + std::to_string(instance_me));
@@ -328,6 +331,18 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
+#if defined(__GNUC__)
+      // the next partner's matrices (the first two cache lines): a search takes longer than the
+      // memory latency, so the load is hidden behind this pair's work
+      if (jj + 1 < jnum) {
+        const int next = prepared_index[jlist[jj + 1] & NEIGHMASK];
+        if (next >= 0) {
+          const char *p = reinterpret_cast<const char *>(&prepared[next]);
+          __builtin_prefetch(p);
+          __builtin_prefetch(p + 64);
+        }
+      }
+#endif
       double *history = &allhistory[kHistorySize * jj];
       const double delx = x_i[0] - x[j][0], dely = x_i[1] - x[j][1], delz = x_i[2] - x[j][2];
       const double rsq = delx * delx + dely * dely + delz * delz;
@@ -368,7 +383,7 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
         } else {
           pj = &prepared[prepared_index[j]];
         }
-        g = detector.detect(*pi, *pj, have_warm ? &warm : nullptr);
+        detector.detect_into(*pi, *pj, have_warm ? &warm : nullptr, g);
         const ct::DetectionCounters &after = detector.counters();
         weighted[OUT_MULTISTARTS] += share * (after.multistarts - before.multistarts);
         weighted[OUT_FALLBACKS] += share * (after.fallbacks - before.fallbacks);

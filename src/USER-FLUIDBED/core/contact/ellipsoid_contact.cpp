@@ -56,25 +56,16 @@ void rotate_diagonal(const double *r, const double *s, double *m) {
 
 bool semi_axes_equal(const Vec3 &s) { return s[0] == s[1] && s[1] == s[2]; }
 
-// Orthonormal basis (e1, e2) of the plane normal to the unit vector n.
-inline void tangent_basis(const Vec3 &n, Vec3 &e1, Vec3 &e2) {
-  const int k = std::fabs(n[0]) < 0.6 ? 0 : std::fabs(n[1]) < 0.6 ? 1 : 2;  // helper axis e_k
-  Vec3 t{-n[k] * n[0], -n[k] * n[1], -n[k] * n[2]};  // e_k - (e_k.n) n
-  t[k] += 1.0;
-  e1 = normalized(t);
-  e2 = cross3(n, e1);
-}
-
 // f(n) = sqrt(n M_A n) + sqrt(n M_B n) - n.d at one direction, with the quantities its gradient
-// g = M_A n / sqrt(n M_A n) + M_B n / sqrt(n M_B n) - d, its Hessian, the support points and
-// the curvatures reuse.
+// g = M_A n / s_A + M_B n / s_B - d (s = sqrt(n M n)), its Hessian, the support points and the
+// curvatures reuse.
 struct Evaluation {
   Vec3 n;
   Vec3 man, mbn;  // M_A n, M_B n
-  double sa, sb;  // sqrt(n M_A n), sqrt(n M_B n)
+  double sa, sb;  // s_A, s_B
+  double ia, ib;  // 1 / s_A, 1 / s_B
   double f;
   Vec3 g;
-  Vec3 e1, e2;    // tangent basis at n
 };
 
 struct OverlapFunction {
@@ -91,27 +82,23 @@ struct OverlapFunction {
     e.sa = std::sqrt(dot3(n, e.man));
     e.sb = std::sqrt(dot3(n, e.mbn));
     e.f = e.sa + e.sb - dot3(n, d);
-    const double ia = 1.0 / e.sa, ib = 1.0 / e.sb;
-    for (int k = 0; k < 3; ++k) e.g[k] = e.man[k] * ia + e.mbn[k] * ib - d[k];
+    e.ia = 1.0 / e.sa;
+    e.ib = 1.0 / e.sb;
+    for (int k = 0; k < 3; ++k) e.g[k] = e.man[k] * e.ia + e.mbn[k] * e.ib - d[k];
   }
-  // reduced Hessian E^T H E - f I of F(u, v) = f(normalize(n + u e1 + v e2)) at u = v = 0, with
-  // H = M_A / s_A - (M_A n)(M_A n)^T / s_A^3 + (same for B); packed (11, 12, 22)
-  void reduced_hessian(const Evaluation &e, double &h11, double &h12, double &h22) const {
-    const Vec3 ae1 = sym_mul(ma, e.e1), ae2 = sym_mul(ma, e.e2);
-    const Vec3 be1 = sym_mul(mb, e.e1), be2 = sym_mul(mb, e.e2);
-    const double ia = 1.0 / e.sa, ib = 1.0 / e.sb;
-    const double ia3 = ia * ia * ia, ib3 = ib * ib * ib;
-    const double p1 = dot3(e.e1, e.man), p2 = dot3(e.e2, e.man);
-    const double q1 = dot3(e.e1, e.mbn), q2 = dot3(e.e2, e.mbn);
-    h11 = dot3(e.e1, ae1) * ia - p1 * p1 * ia3 + dot3(e.e1, be1) * ib - q1 * q1 * ib3 - e.f;
-    h12 = dot3(e.e1, ae2) * ia - p1 * p2 * ia3 + dot3(e.e1, be2) * ib - q1 * q2 * ib3;
-    h22 = dot3(e.e2, ae2) * ia - p2 * p2 * ia3 + dot3(e.e2, be2) * ib - q2 * q2 * ib3 - e.f;
+  // Hessian H = M_A / s_A - (M_A n)(M_A n)^T / s_A^3 + (same for B), packed symmetric. H n = 0
+  // (f is positively homogeneous of degree 1).
+  void hessian(const Evaluation &e, double *h) const {
+    const double ia3 = e.ia * e.ia * e.ia, ib3 = e.ib * e.ib * e.ib;
+    static constexpr int row[6] = {0, 1, 2, 0, 0, 1}, col[6] = {0, 1, 2, 1, 2, 2};
+    for (int k = 0; k < 6; ++k)
+      h[k] = ma[k] * e.ia - e.man[row[k]] * e.man[col[k]] * ia3 + mb[k] * e.ib -
+             e.mbn[row[k]] * e.mbn[col[k]] * ib3;
   }
 };
 
 struct SearchResult {
-  Evaluation at;       // the last evaluation (valid if evaluated)
-  bool evaluated = false;
+  Evaluation at;       // the evaluation at normal
   double overlap = std::numeric_limits<double>::infinity();
   Vec3 normal{0.0, 0.0, 0.0};
   bool converged = false;
@@ -119,18 +106,27 @@ struct SearchResult {
   int iterations = 0;
 };
 
-// Newton's method for min f(n) on the unit sphere, in the tangent plane at the current iterate:
-// F(u, v) = f(normalize(n + u e1 + v e2)) has gradient (e1.g, e2.g) and Hessian
-// E^T H E - f(n) I at u = v = 0 (f is positively homogeneous of degree 1).
+// Newton's method for min f(n) on the unit sphere. In the tangent plane at the current iterate,
+// F(u) = f(normalize(n + u)) (u tangent) has the gradient g_t = g - (g.n) n and the Hessian
+// P (H - f I) P (P the projection onto the plane; f is positively homogeneous of degree 1). The
+// tangent-plane Newton step solves (H - f I) s = -g_t for a tangent s; it is computed in 3-D (no
+// tangent basis per iteration) as s = -A^-1 g_t with A = H - f I + (f + L) n n^T, which has n as
+// an eigenvector (eigenvalue L, the length scale, since H n = 0) and agrees with H - f I on the
+// plane: det A = L det2 and trace A = L + trace2 for the reduced 2x2 Hessian. The reduced
+// Hessian positive definite (det2 > 0, trace2 > 0): Newton step, else a gradient step.
 SearchResult newton_on_sphere(const OverlapFunction &fn, const Vec3 &start, double scale,
                               const DetectionSettings &settings) {
   SearchResult r;
-  Vec3 n = normalized(start);
+  // a warm start is the unit normal of the last step: normalise only what is not unit already
+  const double start2 = dot3(start, start);
+  Vec3 n = std::fabs(start2 - 1.0) < 1e-14 ? start : normalized(start);
   const double tol = settings.gradient_tolerance * scale;
+  const double tol2 = tol * tol;
   Evaluation &e = r.at;
+  bool evaluated = false;
   for (int it = 0; it < settings.max_iterations; ++it) {
     fn.evaluate(n, e);
-    r.evaluated = true;
+    evaluated = true;
     r.iterations = it + 1;
     if (e.f < 0.0) {  // a separating direction: no contact
       r.separated = true;
@@ -138,48 +134,58 @@ SearchResult newton_on_sphere(const OverlapFunction &fn, const Vec3 &start, doub
       r.overlap = e.f;
       return r;
     }
-    tangent_basis(n, e.e1, e.e2);
-    const double gt0 = dot3(e.e1, e.g), gt1 = dot3(e.e2, e.g);
-    const double gnorm = std::sqrt(gt0 * gt0 + gt1 * gt1);
-    if (gnorm <= tol) {
+    const double gn = dot3(e.g, n);
+    const Vec3 gt{e.g[0] - gn * n[0], e.g[1] - gn * n[1], e.g[2] - gn * n[2]};
+    const double gt2 = dot3(gt, gt);
+    if (gt2 <= tol2) {
       r.converged = true;
       break;
     }
-    double h11, h12, h22;
-    fn.reduced_hessian(e, h11, h12, h22);
-    const double det = h11 * h22 - h12 * h12;
-    const bool newton_step = det > 0.0 && h11 + h22 > 0.0;
-    double s0, s1;
-    if (newton_step) {  // -H^-1 g
-      s0 = -(h22 * gt0 - h12 * gt1) / det;
-      s1 = -(h11 * gt1 - h12 * gt0) / det;
+    double a[6];
+    fn.hessian(e, a);
+    const double c = e.f + scale;  // A = H - f I + (f + L) n n^T
+    a[0] += c * n[0] * n[0] - e.f;
+    a[1] += c * n[1] * n[1] - e.f;
+    a[2] += c * n[2] * n[2] - e.f;
+    a[3] += c * n[0] * n[1];
+    a[4] += c * n[0] * n[2];
+    a[5] += c * n[1] * n[2];
+    // adjugate (cofactors) of the symmetric A
+    const double c00 = a[1] * a[2] - a[5] * a[5], c11 = a[0] * a[2] - a[4] * a[4],
+                 c22 = a[0] * a[1] - a[3] * a[3], c01 = a[4] * a[5] - a[3] * a[2],
+                 c02 = a[3] * a[5] - a[4] * a[1], c12 = a[3] * a[4] - a[0] * a[5];
+    const double det = a[0] * c00 + a[3] * c01 + a[4] * c02;
+    const bool newton_step = det > 0.0 && a[0] + a[1] + a[2] - scale > 0.0;
+    Vec3 step;
+    if (newton_step) {  // -A^-1 g_t
+      const double inv = -1.0 / det;
+      step = {inv * (c00 * gt[0] + c01 * gt[1] + c02 * gt[2]),
+              inv * (c01 * gt[0] + c11 * gt[1] + c12 * gt[2]),
+              inv * (c02 * gt[0] + c12 * gt[1] + c22 * gt[2])};
     } else {  // gradient step, ~ one radian per unit of the scale
-      s0 = -gt0 / scale;
-      s1 = -gt1 / scale;
+      const double inv = -1.0 / scale;
+      step = {inv * gt[0], inv * gt[1], inv * gt[2]};
     }
     const double max_step = 0.5;  // radians
-    double snorm = std::sqrt(s0 * s0 + s1 * s1);
-    if (snorm > max_step) {
-      s0 *= max_step / snorm;
-      s1 *= max_step / snorm;
-      snorm = max_step;
+    double step2 = dot3(step, step);
+    if (step2 > max_step * max_step) {
+      const double shrink = max_step / std::sqrt(step2);
+      for (int k = 0; k < 3; ++k) step[k] *= shrink;
+      step2 = max_step * max_step;
     }
     // close to the minimum the decrease of f falls below its round-off before the gradient
     // reaches the tolerance: take small Newton steps without the line search (quadratic
     // convergence of the gradient)
-    if (newton_step && snorm < 1e-2) {
-      n = normalized(Vec3{n[0] + s0 * e.e1[0] + s1 * e.e2[0], n[1] + s0 * e.e1[1] + s1 * e.e2[1],
-                          n[2] + s0 * e.e1[2] + s1 * e.e2[2]});
-      r.evaluated = false;
+    if (newton_step && step2 < 1e-4) {
+      n = normalized(Vec3{n[0] + step[0], n[1] + step[1], n[2] + step[2]});
+      evaluated = false;
       continue;
     }
     // backtracking (Armijo) line search
-    const double slope = gt0 * s0 + gt1 * s1;
+    const double slope = dot3(gt, step);
     bool accepted = false;
     for (double t = 1.0; t > 1e-12; t *= 0.5) {
-      const Vec3 trial = normalized(Vec3{n[0] + t * (s0 * e.e1[0] + s1 * e.e2[0]),
-                                         n[1] + t * (s0 * e.e1[1] + s1 * e.e2[1]),
-                                         n[2] + t * (s0 * e.e1[2] + s1 * e.e2[2])});
+      const Vec3 trial = normalized(Vec3{n[0] + t * step[0], n[1] + t * step[1], n[2] + t * step[2]});
       const double ftrial = fn.value(trial);
       if (ftrial <= e.f + 1e-4 * t * slope) {
         n = trial;
@@ -187,33 +193,33 @@ SearchResult newton_on_sphere(const OverlapFunction &fn, const Vec3 &start, doub
         break;
       }
     }
-    r.evaluated = false;
+    evaluated = false;
     if (!accepted) {
       // no decrease representable in floating point: converged if the gradient is tiny
-      r.converged = gnorm <= 1e-8 * scale;
-      r.evaluated = true;  // e is still the evaluation at n
+      r.converged = gt2 <= 1e-16 * scale * scale;  // |g_t| <= 1e-8 L
+      evaluated = true;  // e is still the evaluation at n
       break;
     }
   }
   r.normal = n;
-  if (!r.evaluated) {  // iteration limit reached after a step: evaluate the last iterate
-    fn.evaluate(n, e);
-    tangent_basis(n, e.e1, e.e2);
-    r.evaluated = true;
-  }
+  if (!evaluated) fn.evaluate(n, e);  // iteration limit reached after a step
   r.overlap = e.f;
   if (r.overlap < 0.0) r.separated = true;
   return r;
 }
 
-// The curvature tensor K = sqrt(n^T M n) E^T Q E (packed 11, 12, 22) at the support point of
-// direction n, with s = sqrt(n^T M n) and the tangent basis (e1, e2) at n.
-inline void curvature(const double *inverse, double s, const Vec3 &e1, const Vec3 &e2, double &k11,
-                      double &k12, double &k22) {
-  const Vec3 qe1 = sym_mul(inverse, e1), qe2 = sym_mul(inverse, e2);
-  k11 = s * dot3(e1, qe1);
-  k12 = s * dot3(e1, qe2);
-  k22 = s * dot3(e2, qe2);
+// R* from the curvature tensors: K = s E^T Q E at the support point of direction n (s =
+// sqrt(n^T M n), E = (e1, e2) a basis of the tangent plane), so K_A + K_B = E^T W E with
+// W = s_A Q_A + s_B Q_B, and R* = 1/sqrt(det(K_A + K_B)) (Johnson, Sec. 4.1). The determinant of
+// a symmetric W restricted to the plane normal to the unit n is the cofactor n^T adj(W) n
+// (adj(R^T W R) = R^T adj(W) R in the basis (e1, e2, n)): no tangent basis is needed.
+inline double contact_radius(const double *w, const Vec3 &n) {
+  const double c00 = w[1] * w[2] - w[5] * w[5], c11 = w[0] * w[2] - w[4] * w[4],
+               c22 = w[0] * w[1] - w[3] * w[3], c01 = w[4] * w[5] - w[3] * w[2],
+               c02 = w[3] * w[5] - w[4] * w[1], c12 = w[3] * w[4] - w[0] * w[5];
+  const double det = c00 * n[0] * n[0] + c11 * n[1] * n[1] + c22 * n[2] * n[2] +
+                     2.0 * (c01 * n[0] * n[1] + c02 * n[0] * n[2] + c12 * n[1] * n[2]);
+  return 1.0 / std::sqrt(det);
 }
 
 }  // namespace
@@ -226,7 +232,6 @@ PreparedEllipsoid prepare(const EllipsoidPose &p) {
   out.inner = std::min(p.semi[0], std::min(p.semi[1], p.semi[2]));
   if (out.sphere) {  // orientation-free: M = a^2 I, Q = I / a^2 (R is not needed)
     const double a2 = p.semi[0] * p.semi[0];
-    for (int k = 0; k < 9; ++k) out.rot[k] = (k % 4 == 0) ? 1.0 : 0.0;
     for (int k = 0; k < 3; ++k) {
       out.shape[k] = a2;
       out.inverse[k] = 1.0 / a2;
@@ -234,11 +239,13 @@ PreparedEllipsoid prepare(const EllipsoidPose &p) {
     }
     return out;
   }
-  rotation_matrix(p.quat, out.rot);
+  out.quat = p.quat;
+  double rot[9];
+  rotation_matrix(p.quat, rot);
   const double a2[3] = {p.semi[0] * p.semi[0], p.semi[1] * p.semi[1], p.semi[2] * p.semi[2]};
   const double inv_a2[3] = {1.0 / a2[0], 1.0 / a2[1], 1.0 / a2[2]};
-  rotate_diagonal(out.rot, a2, out.shape);
-  rotate_diagonal(out.rot, inv_a2, out.inverse);
+  rotate_diagonal(rot, a2, out.shape);
+  rotate_diagonal(rot, inv_a2, out.inverse);
   return out;
 }
 
@@ -254,17 +261,26 @@ ContactGeometry EllipsoidContactDetector::detect(const EllipsoidPose &pa, const 
 ContactGeometry EllipsoidContactDetector::detect(const PreparedEllipsoid &pa,
                                                  const PreparedEllipsoid &pb,
                                                  const Vec3 *warm_normal) {
+  ContactGeometry out;
+  detect_into(pa, pb, warm_normal, out);
+  return out;
+}
+
+void EllipsoidContactDetector::detect_into(const PreparedEllipsoid &pa, const PreparedEllipsoid &pb,
+                                           const Vec3 *warm_normal, ContactGeometry &out) {
+  out.touching = false;
+  out.overlap = 0.0;
+  out.normal = Vec3{0.0, 0.0, 0.0};
   const Vec3 d{pb.centre[0] - pa.centre[0], pb.centre[1] - pa.centre[1],
                pb.centre[2] - pa.centre[2]};
   const double dist = std::sqrt(dot3(d, d));
   const double ra = pa.bound, rb = pb.bound;
-  if (dist >= ra + rb) return ContactGeometry();
+  if (dist >= ra + rb) return;
   ++counters_.calls;
 
-  ContactGeometry out;
   if (pa.sphere && pb.sphere && settings_.sphere_closed_form) {
     sphere_contact(pa.centre, ra, pb.centre, rb, out);  // closed form, R* = R1 R2 / (R1 + R2)
-    return out;
+    return;
   }
 
   const Vec3 centre_line = dist > 0.0 ? Vec3{d[0] / dist, d[1] / dist, d[2] / dist}
@@ -280,9 +296,10 @@ ContactGeometry EllipsoidContactDetector::detect(const PreparedEllipsoid &pa,
   }
   ++counters_.newton_runs;
   SearchResult best = newton_on_sphere(fn, start, scale, settings_);
+  counters_.iterations += best.iterations;
   if (best.separated) {
     out.normal = best.normal;
-    return out;
+    return;
   }
 
   if (!warm || !best.converged) {
@@ -292,9 +309,12 @@ ContactGeometry EllipsoidContactDetector::detect(const PreparedEllipsoid &pa,
     // where the centre line leaves A and enters B
     Vec3 candidates[9];
     int nc = 0;
+    double rot_a[9], rot_b[9];  // body axes: the columns of R
+    rotation_matrix(pa.quat, rot_a);
+    rotation_matrix(pb.quat, rot_b);
     for (int k = 0; k < 3; ++k) {
-      for (const PreparedEllipsoid *body : {&pa, &pb}) {
-        const Vec3 axis{body->rot[k], body->rot[3 + k], body->rot[6 + k]};
+      for (const double *rot : {rot_a, rot_b}) {
+        const Vec3 axis{rot[k], rot[3 + k], rot[6 + k]};
         candidates[nc++] = dot3(axis, d) >= 0.0 ? axis : Vec3{-axis[0], -axis[1], -axis[2]};
       }
     }
@@ -306,9 +326,10 @@ ContactGeometry EllipsoidContactDetector::detect(const PreparedEllipsoid &pa,
     for (int c = 0; c < nc; ++c) {
       ++counters_.newton_runs;
       const SearchResult r = newton_on_sphere(fn, candidates[c], scale, settings_);
+      counters_.iterations += r.iterations;
       if (r.separated) {
         out.normal = r.normal;
-        return out;
+        return;
       }
       if (r.converged && (!best.converged || r.overlap < best.overlap)) best = r;
       if (!std::isfinite(best_any.overlap) || r.overlap < best_any.overlap) best_any = r;
@@ -320,7 +341,7 @@ ContactGeometry EllipsoidContactDetector::detect(const PreparedEllipsoid &pa,
   }
 
   const double delta = best.overlap;
-  if (!(delta > 0.0)) return out;
+  if (!(delta > 0.0)) return;
   // the search's last evaluation is at the minimiser: support points x_A(n) = c_A + M_A n / s_A,
   // x_B(-n) = c_B - M_B n / s_B, and the curvatures at them
   const Evaluation &e = best.at;
@@ -332,14 +353,10 @@ ContactGeometry EllipsoidContactDetector::detect(const PreparedEllipsoid &pa,
     out.surface_b[k] = pb.centre[k] - e.mbn[k] / e.sb;
     out.point[k] = 0.5 * (out.surface_a[k] + out.surface_b[k]);
   }
-  // R* = 1/sqrt(det(K_A + K_B)) (Johnson, Sec. 4.1), both curvatures in the tangent basis at n
-  double a11, a12, a22, b11, b12, b22;
-  curvature(pa.inverse, e.sa, e.e1, e.e2, a11, a12, a22);
-  curvature(pb.inverse, e.sb, e.e1, e.e2, b11, b12, b22);
-  const double k11 = a11 + b11, k12 = a12 + b12, k22 = a22 + b22;
-  out.contact_radius = 1.0 / std::sqrt(k11 * k22 - k12 * k12);
+  double w[6];
+  for (int k = 0; k < 6; ++k) w[k] = e.sa * pa.inverse[k] + e.sb * pb.inverse[k];
+  out.contact_radius = contact_radius(w, e.n);
   out.iterations = best.iterations;
-  return out;
 }
 
 ContactGeometry EllipsoidContactDetector::detect_plane(const EllipsoidPose &pa,
@@ -365,11 +382,9 @@ ContactGeometry EllipsoidContactDetector::detect_plane(const EllipsoidPose &pa,
     reach = std::sqrt(dot3(m, mm));  // support distance of the ellipsoid along -m
     for (int k = 0; k < 3; ++k) sa[k] = c[k] - mm[k] / reach;
     // R* = 1/sqrt(det K) at the support point of direction -m (the plane has no curvature)
-    Vec3 e1, e2;
-    tangent_basis(Vec3{-m[0], -m[1], -m[2]}, e1, e2);
-    double k11, k12, k22;
-    curvature(prepared.inverse, reach, e1, e2, k11, k12, k22);
-    rstar = 1.0 / std::sqrt(k11 * k22 - k12 * k12);
+    double w[6];
+    for (int k = 0; k < 6; ++k) w[k] = reach * prepared.inverse[k];
+    rstar = contact_radius(w, m);
   }
   const double delta = reach - height;
   if (delta <= 0.0) return out;

@@ -63,17 +63,17 @@ struct ContactGeometry {
 
 // An ellipsoid with the matrices the detection needs, computed once per particle and step
 // (a particle takes part in several contacts): M = R diag(a^2) R^T and Q = M^-1, both symmetric
-// and stored packed as (xx, yy, zz, xy, xz, yz), and the rotation R (row-major, its columns are
-// the body axes in the lab frame; only the multi-start of a new contact reads it).
-struct PreparedEllipsoid {
-  // all a search iteration reads first: centre, bounds, M and Q (the first 128 bytes)
+// and stored packed as (xx, yy, zz, xy, xz, yz). Cache layout: a search reads centre, bound and M
+// (and Q for a touching pair), the first 128 bytes = two cache lines of the 64-byte aligned
+// struct; the orientation (only the multi-start of a new contact reads the body axes) follows.
+struct alignas(64) PreparedEllipsoid {
   Vec3 centre{0.0, 0.0, 0.0};
   double bound = 0.0;   // largest semi-axis (radius of the circumscribed sphere)
   double shape[6];      // M, packed symmetric
   double inverse[6];    // Q = M^-1, packed symmetric
+  Quat quat{1.0, 0.0, 0.0, 0.0};  // body -> lab
   double inner = 0.0;   // smallest semi-axis (radius of the inscribed sphere)
   bool sphere = false;  // all semi-axes equal: closed forms
-  double rot[9];
 };
 PreparedEllipsoid prepare(const EllipsoidPose &pose);
 
@@ -81,6 +81,9 @@ PreparedEllipsoid prepare(const EllipsoidPose &pose);
 // surface points c_A + ra n and c_B - rb n, contact point their midpoint, R* = ra rb / (ra + rb).
 // Not touching (delta <= 0): the empty geometry (zero normal). The detector uses it for sphere
 // pairs, and pair fluidbed/hertz/ellipsoid calls it directly when both atoms are spheres.
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
 inline bool sphere_contact(const Vec3 &ca, double ra, const Vec3 &cb, double rb,
                            ContactGeometry &out) {
   const double d0 = cb[0] - ca[0], d1 = cb[1] - ca[1], d2 = cb[2] - ca[2];
@@ -135,6 +138,7 @@ inline bool certainly_touching(const PreparedEllipsoid &a, const PreparedEllipso
 struct DetectionCounters {
   long long calls = 0;          // pairs passing the bounding-sphere test
   long long newton_runs = 0;    // Newton searches started (all starts)
+  long long iterations = 0;     // Newton iterations (function evaluations), all starts
   long long multistarts = 0;    // new contacts searched from all candidate starts
   long long fallbacks = 0;      // Newton did not converge from its first start: multi-start used
   long long failures = 0;       // no start converged: best point found used
@@ -161,6 +165,11 @@ class EllipsoidContactDetector {
                          const Vec3 *warm_normal = nullptr);
   ContactGeometry detect(const PreparedEllipsoid &a, const PreparedEllipsoid &b,
                          const Vec3 *warm_normal = nullptr);
+  // The same result written into out (the pair style's form, without copying the result). Not
+  // touching: touching = false, overlap = 0 and normal as above; the other fields are left as
+  // they were.
+  void detect_into(const PreparedEllipsoid &a, const PreparedEllipsoid &b, const Vec3 *warm_normal,
+                   ContactGeometry &out);
 
   // Ellipsoid A against the plane through plane_point with unit normal wall_normal pointing from
   // the wall into the domain (towards the particle's side). The returned normal points into the

@@ -135,10 +135,16 @@ inline void rotate_into_tangent_plane(double *h, const Vec3 &n, bool always,
 }  // namespace detail
 
 // Forces and torques of one touching contact (the equations at the top of this file), with the
-// type pair's precomputed constants. Inline: the pair style and the wall fix call it once per
+// type pair's precomputed constants. Always inlined (GCC/Clang; the compiler otherwise keeps an
+// out-of-line copy that zero-fills and copies the result structs for every contact): the pair style and the wall fix call it once per
 // contact and step. history (kTangentialHistorySize values) is read and, if update_history,
 // advanced by one step dt (LAMMPS does not advance it during setup).
-inline ContactForces evaluate_contact(const ContactGeometry &g, const ContactKinematics &k,
+#if defined(__GNUC__)
+#define FLUIDBED_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define FLUIDBED_ALWAYS_INLINE inline
+#endif
+FLUIDBED_ALWAYS_INLINE ContactForces evaluate_contact(const ContactGeometry &g, const ContactKinematics &k,
                                       const ModelConstants &mc, const ModelOptions &options,
                                       double dt, double *h, bool update_history) {
   using namespace detail;
