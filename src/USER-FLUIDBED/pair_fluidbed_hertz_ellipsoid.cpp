@@ -43,7 +43,9 @@ static const char *const STYLE = "pair fluidbed/hertz/ellipsoid";
 /* ---------------------------------------------------------------------- */
 
 PairFluidbedHertzEllipsoid::PairFluidbedHertzEllipsoid(LAMMPS *lmp) :
-    Pair(lmp), profile(false), omega(nullptr), bounding(nullptr), prepared_index(nullptr), nmax_omega(0), fix_history(nullptr), avec(nullptr)
+    Pair(lmp), profile(false), omega(nullptr), bounding(nullptr), prepared_index(nullptr), nmax_omega(0),
+    x_reference(nullptr), q_reference(nullptr), motion(nullptr), reference_build(-1), reference_nall(-1),
+    skip_valid(false), fix_history(nullptr), avec(nullptr)
 {
   single_enable = 0;
   no_virial_fdotr_compute = 1;
@@ -80,6 +82,9 @@ PairFluidbedHertzEllipsoid::~PairFluidbedHertzEllipsoid()
   memory->destroy(omega);
   memory->destroy(bounding);
   memory->destroy(prepared_index);
+  memory->destroy(x_reference);
+  memory->destroy(q_reference);
+  memory->destroy(motion);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -247,7 +252,24 @@ void PairFluidbedHertzEllipsoid::update_per_atom_kinematics()
     memory->create(omega, nmax_omega, 3, "pair:omega");
     memory->create(bounding, nmax_omega, "pair:bounding");
     memory->create(prepared_index, nmax_omega, "pair:prepared_index");
+    // the references must survive a reallocation (grow copies them)
+    memory->grow(x_reference, nmax_omega, 3, "pair:x_reference");
+    memory->grow(q_reference, nmax_omega, 4, "pair:q_reference");
+    memory->grow(motion, nmax_omega, "pair:motion");
   }
+  // references: reset at every neighbour-list build (FixNeighHistory then drops the history of
+  // all pairs apart, hence every stored margin); between builds the atoms (owned and ghost) keep
+  // their indices. An atom count change without a build would make them inconsistent: then no
+  // margins until the next build.
+  const bool rebuilt = neighbor->ncalls != reference_build;
+  if (rebuilt) {
+    reference_build = neighbor->ncalls;
+    reference_nall = nall;
+    skip_valid = true;
+  } else if (nall != reference_nall) {
+    skip_valid = false;
+  }
+  double **x = atom->x;
   // spheres need only their radius (closed forms); the matrices of the others once per step
   prepared.clear();
   int *ellipsoid = atom->ellipsoid;
@@ -256,13 +278,34 @@ void PairFluidbedHertzEllipsoid::update_per_atom_kinematics()
     if (ellipsoid[i] < 0) {
       omega[i][0] = omega[i][1] = omega[i][2] = 0.0;
       bounding[i] = 0.0;
+      motion[i] = 0.0;
       continue;
     }
     const AtomVecEllipsoid::Bonus &b = avec->bonus[ellipsoid[i]];
     fluidbed_atoms::angular_velocity(b, atom->rmass[i], atom->angmom[i], omega[i]);
     const double *s = b.shape;
     bounding[i] = MAX(s[0], MAX(s[1], s[2]));
-    if (s[0] == s[1] && s[1] == s[2]) continue;
+    const bool sphere = s[0] == s[1] && s[1] == s[2];
+    if (rebuilt) {
+      for (int k = 0; k < 3; k++) x_reference[i][k] = x[i][k];
+      for (int k = 0; k < 4; k++) q_reference[i][k] = b.quat[k];
+      motion[i] = 0.0;
+    } else if (skip_valid) {
+      // mu_i = |x_i - x_ref| + a_max ||R_i - R_ref|| bounds the change of the atom's support
+      // function h(n) = n.x + h_body(R^T n) along any fixed unit n since the build (h_body is
+      // Lipschitz with constant a_max); ||R - R_ref|| = 2 sin(theta/2) = 2 sqrt(1 - c^2) with
+      // c = |q.q_ref|, plus 1e-7 for the round-off of 1 - c^2. Spheres: translation only.
+      const double dx = x[i][0] - x_reference[i][0], dy = x[i][1] - x_reference[i][1],
+                   dz = x[i][2] - x_reference[i][2];
+      double mu = sqrt(dx * dx + dy * dy + dz * dz);
+      if (!sphere) {
+        const double *q = b.quat, *qr = q_reference[i];
+        const double c = q[0] * qr[0] + q[1] * qr[1] + q[2] * qr[2] + q[3] * qr[3];
+        mu += bounding[i] * (2.0 * sqrt(MAX(0.0, 1.0 - c * c)) + 1e-7);
+      }
+      motion[i] = mu;
+    }
+    if (sphere) continue;
     prepared_index[i] = static_cast<int>(prepared.size());
     prepared.push_back(ct::prepare(fluidbed_atoms::pose(b, atom->x[i])));
   }
@@ -315,6 +358,9 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
     return std::chrono::duration<double>(b - a).count();
   };
   Clock::time_point t0;
+  // per-pair scratch, constructed once: detect_into and sphere_contact set every field read
+  ct::ContactGeometry g;
+  ct::PreparedEllipsoid sphere_prepared;  // a sphere meeting an ellipsoid
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -357,18 +403,28 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
       // pairs across ranks are computed twice with newton off: count each half
       const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
       const ct::Vec3 x_j{x[j][0], x[j][1], x[j][2]};
-      ct::ContactGeometry g;
       if (PROFILE) t0 = Clock::now();
       if (sphere_i && prepared_index[j] < 0) {
         // two spheres: the closed form of the detector, without the search set-up
+        g.touching = false;
+        g.normal = ct::Vec3{0.0, 0.0, 0.0};
+        g.separation = 0.0;
         ct::sphere_contact(x_i, bound_i, x_j, bounding[j], g);
       } else {
+        // conservative advancement of a pair apart: history[0] holds the margin M = g - mu_i - mu_j
+        // (g = -f(n) the gap along its separating direction n when last tested, mu the motion
+        // bounds then). Since f along a fixed n changes by at most the change of the two support
+        // functions, f(n) < 0 still holds while mu_i + mu_j (now) < M: n still separates, which
+        // is exactly what the search from the warm start n would find (its first evaluation).
+        if (skip_valid && touch[jj] == 0 && history[0] > motion[i] + motion[j]) {
+          if (PROFILE) weighted[OUT_DETECT_TIME] += seconds(t0, Clock::now());
+          continue;
+        }
         // warm start: the last common normal, or the last separating direction of a pair apart
         const ct::Vec3 warm{history[3], history[4], history[5]};
         const bool have_warm = warm[0] * warm[0] + warm[1] * warm[1] + warm[2] * warm[2] > 0.25;
         const ct::DetectionCounters before = detector.counters();
         // a sphere meeting an ellipsoid: its (orientation-free) matrices on the fly
-        ct::PreparedEllipsoid sphere_prepared;
         const ct::PreparedEllipsoid *pi = nullptr, *pj = nullptr;
         if (sphere_i) {
           sphere_prepared = ct::prepare(ct::EllipsoidPose{x_i, {bound_i, bound_i, bound_i}, {1, 0, 0, 0}});
@@ -393,12 +449,18 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
       if (!g.touching) {
         // no contact: no tangential history; keep the separating direction (FixNeighHistory drops
         // it at the next neighbour-list build, as only touching pairs are carried over)
+        // and the margin for skipping the next tests (conservative advancement, above)
+        double margin = 0.0;
+        if (skip_valid && g.separation > 0.0)
+          margin = MAX(0.0, g.separation - motion[i] - motion[j] - 1e-12 * reach);
         touch[jj] = 0;
-        for (int k = 0; k < 3; k++) history[k] = 0.0;
+        history[0] = margin;
+        history[1] = history[2] = 0.0;
         for (int k = 0; k < 3; k++) history[3 + k] = g.normal[k];
         continue;
       }
       contacts += share;
+      if (touch[jj] == 0) history[0] = history[1] = history[2] = 0.0;  // a new contact
       touch[jj] = 1;
 
       ct::ContactKinematics kin;
@@ -506,6 +568,6 @@ void PairFluidbedHertzEllipsoid::read_restart(FILE *fp)
 
 double PairFluidbedHertzEllipsoid::memory_usage()
 {
-  return (double) nmax_omega * (4 * sizeof(double) + sizeof(int)) +
+  return (double) nmax_omega * (12 * sizeof(double) + sizeof(int)) +
          (double) prepared.capacity() * sizeof(ct::PreparedEllipsoid);
 }

@@ -57,6 +57,13 @@ class PairFluidbedHertzEllipsoid : public Pair {
   int *prepared_index;   // owned + ghost: index into prepared, -1 for a sphere (closed forms)
   std::vector<fluidbed::contact::PreparedEllipsoid> prepared;  // the non-spheres, this step
   int nmax_omega;
+  // conservative advancement of pairs apart (see compute_pairs): position and orientation of owned
+  // + ghost atoms at the last neighbour-list build, and the bound on each atom's support-function
+  // change since then
+  double **x_reference, **q_reference, *motion;
+  bigint reference_build;  // neighbor->ncalls of the references
+  int reference_nall;      // owned + ghost atoms then
+  bool skip_valid;         // references consistent: margins may be stored and used
 
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;

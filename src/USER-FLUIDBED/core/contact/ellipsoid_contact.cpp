@@ -271,6 +271,7 @@ void EllipsoidContactDetector::detect_into(const PreparedEllipsoid &pa, const Pr
   out.touching = false;
   out.overlap = 0.0;
   out.normal = Vec3{0.0, 0.0, 0.0};
+  out.separation = 0.0;
   const Vec3 d{pb.centre[0] - pa.centre[0], pb.centre[1] - pa.centre[1],
                pb.centre[2] - pa.centre[2]};
   const double dist = std::sqrt(dot3(d, d));
@@ -299,6 +300,7 @@ void EllipsoidContactDetector::detect_into(const PreparedEllipsoid &pa, const Pr
   counters_.iterations += best.iterations;
   if (best.separated) {
     out.normal = best.normal;
+    out.separation = -best.overlap;
     return;
   }
 
@@ -329,6 +331,7 @@ void EllipsoidContactDetector::detect_into(const PreparedEllipsoid &pa, const Pr
       counters_.iterations += r.iterations;
       if (r.separated) {
         out.normal = r.normal;
+        out.separation = -r.overlap;
         return;
       }
       if (r.converged && (!best.converged || r.overlap < best.overlap)) best = r;

@@ -54,6 +54,9 @@ struct ContactGeometry {
   // touching: the common normal, A -> B. Not touching: a separating direction found by the
   // search (f(n) < 0; the warm start of the next step), or zero when none was needed.
   Vec3 normal{0.0, 0.0, 0.0};
+  // not touching along a separating direction: the gap -f(normal) > 0 of the support functions
+  // along it (a lower bound of the distance between the bodies); else 0
+  double separation = 0.0;
   Vec3 point{0.0, 0.0, 0.0};       // contact point: midpoint of the two surface points
   Vec3 surface_a{0.0, 0.0, 0.0};   // deepest point of A's surface, x_A(n)
   Vec3 surface_b{0.0, 0.0, 0.0};   // deepest point of B's surface, x_B(-n) (wall: on the plane)
@@ -166,8 +169,8 @@ class EllipsoidContactDetector {
   ContactGeometry detect(const PreparedEllipsoid &a, const PreparedEllipsoid &b,
                          const Vec3 *warm_normal = nullptr);
   // The same result written into out (the pair style's form, without copying the result). Not
-  // touching: touching = false, overlap = 0 and normal as above; the other fields are left as
-  // they were.
+  // touching: touching = false, overlap = 0, normal and separation as above; the other fields
+  // are left as they were.
   void detect_into(const PreparedEllipsoid &a, const PreparedEllipsoid &b, const Vec3 *warm_normal,
                    ContactGeometry &out);
 
