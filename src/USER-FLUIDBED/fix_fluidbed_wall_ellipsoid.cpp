@@ -12,6 +12,7 @@
 #include "atom_vec_ellipsoid.h"
 #include "error.h"
 #include "memory.h"
+#include "neighbor.h"
 #include "update.h"
 
 #include "fluidbed_ellipsoid_atoms.h"
@@ -34,7 +35,8 @@ static const char *const STYLE = "fix fluidbed/wall/ellipsoid";
 ------------------------------------------------------------------------- */
 
 FixFluidbedWallEllipsoid::FixFluidbedWallEllipsoid(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), avec(nullptr), nvalues(0), history(nullptr), force_reduced(0)
+    Fix(lmp, narg, arg), avec(nullptr), nvalues(0), history(nullptr), force_reduced(0),
+    max_bound(0.0), bound_build(-1)
 {
   ct::ModelOptions options;
   bool given[ct::kNumCoefficients] = {false, false, false, false, false, false};
@@ -125,11 +127,30 @@ void FixFluidbedWallEllipsoid::init()
   if (!avec || !atom->ellipsoid_flag)
     error->all(FLERR, "{} requires atom_style ellipsoid (spheres are ellipsoids with equal shape values)",
                STYLE);
+  constants = ct::model_constants(coeff);
 }
 
 void FixFluidbedWallEllipsoid::setup(int vflag)
 {
+  bound_build = -1;  // shapes may have changed between runs
   post_force(vflag);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixFluidbedWallEllipsoid::update_max_bound()
+{
+  int *ellipsoid = atom->ellipsoid;
+  int *mask = atom->mask;
+  double bound = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    if (ellipsoid[i] < 0) error->one(FLERR, "{}: atom {} has no ellipsoid shape", STYLE, atom->tag[i]);
+    const double *s = avec->bonus[ellipsoid[i]].shape;
+    bound = MAX(bound, MAX(s[0], MAX(s[1], s[2])));
+  }
+  max_bound = bound;
+  bound_build = neighbor->ncalls;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -150,15 +171,28 @@ void FixFluidbedWallEllipsoid::post_force(int /*vflag*/)
   force_local[0] = force_local[1] = force_local[2] = 0.0;
   force_reduced = 0;
 
+  if (bound_build != neighbor->ncalls) update_max_bound();
+  const int nwalls = static_cast<int>(walls.size());
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    // cheap test first: farther than the largest semi-axis of all atoms from every wall
+    int near = 0;
+    for (int w = 0; w < nwalls; w++) {
+      double *h = &history[i][ct::kTangentialHistorySize * w];
+      if (walls[w].inward * (x[i][walls[w].axis] - walls[w].coord) >= max_bound) {
+        if (h[0] != 0.0 || h[1] != 0.0 || h[2] != 0.0) h[0] = h[1] = h[2] = 0.0;
+      } else {
+        near = 1;
+      }
+    }
+    if (!near) continue;
     if (ellipsoid[i] < 0) error->one(FLERR, "{}: atom {} has no ellipsoid shape", STYLE, atom->tag[i]);
     const AtomVecEllipsoid::Bonus &b = avec->bonus[ellipsoid[i]];
     const double bound = MAX(b.shape[0], MAX(b.shape[1], b.shape[2]));
     const ct::EllipsoidPose pose = fluidbed_atoms::pose(b, x[i]);
     bool omega_known = false;
     double omega[3] = {0.0, 0.0, 0.0};
-    for (size_t w = 0; w < walls.size(); w++) {
+    for (int w = 0; w < nwalls; w++) {
       double *h = &history[i][ct::kTangentialHistorySize * w];
       if (walls[w].inward * (x[i][walls[w].axis] - walls[w].coord) >= bound) {  // bounding sphere clear
         h[0] = h[1] = h[2] = 0.0;
@@ -184,7 +218,7 @@ void FixFluidbedWallEllipsoid::post_force(int /*vflag*/)
         kin.v_i[k] = v[i][k];
         kin.omega_i[k] = omega[k];
       }
-      const ct::ContactForces out = model.evaluate(g, kin, coeff, dt, h, update_history);
+      const ct::ContactForces out = model.evaluate(g, kin, constants, dt, h, update_history);
       for (int k = 0; k < 3; k++) {
         f[i][k] += out.force_i[k];
         torque[i][k] += out.torque_i[k];

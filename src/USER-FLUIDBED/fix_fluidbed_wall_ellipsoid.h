@@ -51,6 +51,7 @@ class FixFluidbedWallEllipsoid : public Fix {
   };
   std::vector<Wall> walls;
   fluidbed::contact::InteractionCoefficients coeff;
+  fluidbed::contact::ModelConstants constants;  // E*, G*, ... of coeff (init)
   fluidbed::contact::HertzMindlinModel model;
   fluidbed::contact::EllipsoidContactDetector detector;
   class AtomVecEllipsoid *avec;
@@ -59,6 +60,11 @@ class FixFluidbedWallEllipsoid : public Fix {
   double **history;     // per-atom tangential displacement with each wall
   double force_local[3], force_total[3];
   int force_reduced;
+  // largest semi-axis of the owned atoms, recomputed at setup and after every neighbour-list build
+  // (atoms arrive only then): atoms farther than it from every wall skip the per-atom tests
+  double max_bound;
+  bigint bound_build;  // neighbor->ncalls of max_bound
+  void update_max_bound();
 };
 
 }    // namespace LAMMPS_NS
