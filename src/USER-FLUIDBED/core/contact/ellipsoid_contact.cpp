@@ -75,6 +75,24 @@ struct OverlapFunction {
   double value(const Vec3 &n) const {
     return std::sqrt(dot3(n, sym_mul(ma, n))) + std::sqrt(dot3(n, sym_mul(mb, n))) - dot3(n, d);
   }
+  // f is positively homogeneous of degree 1 and g of degree 0: the evaluation at an unnormalised
+  // m = |m| n gives the one at n by scaling (f, s, M n by 1/|m|, 1/s by |m|; g unchanged), so a
+  // Newton step's normalisation runs alongside the next evaluation instead of before it
+  void evaluate_unnormalised(const Vec3 &m, Evaluation &e) const {
+    const double len2 = dot3(m, m);
+    evaluate(m, e);
+    const double len = std::sqrt(len2), inv = 1.0 / len;
+    for (int k = 0; k < 3; ++k) {
+      e.n[k] *= inv;
+      e.man[k] *= inv;
+      e.mbn[k] *= inv;
+    }
+    e.sa *= inv;
+    e.sb *= inv;
+    e.f *= inv;
+    e.ia *= len;
+    e.ib *= len;
+  }
   void evaluate(const Vec3 &n, Evaluation &e) const {
     e.n = n;
     e.man = sym_mul(ma, n);
@@ -114,18 +132,89 @@ struct SearchResult {
 // an eigenvector (eigenvalue L, the length scale, since H n = 0) and agrees with H - f I on the
 // plane: det A = L det2 and trace A = L + trace2 for the reduced 2x2 Hessian. The reduced
 // Hessian positive definite (det2 > 0, trace2 > 0): Newton step, else a gradient step.
+// One iteration after the evaluation e at the unit n (shared by the scalar search and the
+// lockstep batch, so that both do the same arithmetic): the tangential gradient g_t, and unless
+// converged (|g_t| <= tol) the step: the Newton step -A^-1 g_t when the reduced Hessian is
+// positive definite, else a gradient step, limited to 0.5 rad.
+struct StepResult {
+  Vec3 gt, step;
+  double gt2 = 0.0, step2 = 0.0;
+  bool converged = false, newton_step = false;
+};
+inline void iteration_step(const OverlapFunction &fn, const Evaluation &e, const Vec3 &n,
+                           double scale, double tol2, StepResult &s) {
+  const double gn = dot3(e.g, n);
+  s.gt = Vec3{e.g[0] - gn * n[0], e.g[1] - gn * n[1], e.g[2] - gn * n[2]};
+  s.gt2 = dot3(s.gt, s.gt);
+  s.converged = s.gt2 <= tol2;
+  if (s.converged) return;
+  const Vec3 &gt = s.gt;
+  double a[6];
+  fn.hessian(e, a);
+  const double c = e.f + scale;  // A = H - f I + (f + L) n n^T
+  a[0] += c * n[0] * n[0] - e.f;
+  a[1] += c * n[1] * n[1] - e.f;
+  a[2] += c * n[2] * n[2] - e.f;
+  a[3] += c * n[0] * n[1];
+  a[4] += c * n[0] * n[2];
+  a[5] += c * n[1] * n[2];
+  // adjugate (cofactors) of the symmetric A
+  const double c00 = a[1] * a[2] - a[5] * a[5], c11 = a[0] * a[2] - a[4] * a[4],
+               c22 = a[0] * a[1] - a[3] * a[3], c01 = a[4] * a[5] - a[3] * a[2],
+               c02 = a[3] * a[5] - a[4] * a[1], c12 = a[3] * a[4] - a[0] * a[5];
+  const double det = a[0] * c00 + a[3] * c01 + a[4] * c02;
+  s.newton_step = det > 0.0 && a[0] + a[1] + a[2] - scale > 0.0;
+  if (s.newton_step) {  // -A^-1 g_t
+    const double inv = -1.0 / det;
+    s.step = {inv * (c00 * gt[0] + c01 * gt[1] + c02 * gt[2]),
+              inv * (c01 * gt[0] + c11 * gt[1] + c12 * gt[2]),
+              inv * (c02 * gt[0] + c12 * gt[1] + c22 * gt[2])};
+  } else {  // gradient step, ~ one radian per unit of the scale
+    const double inv = -1.0 / scale;
+    s.step = {inv * gt[0], inv * gt[1], inv * gt[2]};
+  }
+  const double max_step = 0.5;  // radians
+  s.step2 = dot3(s.step, s.step);
+  if (s.step2 > max_step * max_step) {
+    const double shrink = max_step / std::sqrt(s.step2);
+    for (int k = 0; k < 3; ++k) s.step[k] *= shrink;
+    s.step2 = max_step * max_step;
+  }
+}
+// close to the minimum the decrease of f falls below its round-off before the gradient reaches
+// the tolerance: small Newton steps are taken without the line search (quadratic convergence of
+// the gradient)
+inline bool small_newton_step(const StepResult &s) { return s.newton_step && s.step2 < 1e-4; }
+
+// a warm start is the unit normal of the last step: normalise only what is not unit already
+inline Vec3 start_direction(const Vec3 &start) {
+  const double start2 = dot3(start, start);
+  return std::fabs(start2 - 1.0) < 1e-14 ? start : normalized(start);
+}
+
+// the evaluation at n, or at the unnormalised n of a small Newton step (then normalised with it)
+inline void evaluate_iterate(const OverlapFunction &fn, Vec3 &n, bool &unit, Evaluation &e) {
+  if (unit) {
+    fn.evaluate(n, e);
+  } else {
+    fn.evaluate_unnormalised(n, e);
+    n = e.n;
+    unit = true;
+  }
+}
+
 SearchResult newton_on_sphere(const OverlapFunction &fn, const Vec3 &start, double scale,
                               const DetectionSettings &settings) {
   SearchResult r;
-  // a warm start is the unit normal of the last step: normalise only what is not unit already
-  const double start2 = dot3(start, start);
-  Vec3 n = std::fabs(start2 - 1.0) < 1e-14 ? start : normalized(start);
+  Vec3 n = start_direction(start);
   const double tol = settings.gradient_tolerance * scale;
   const double tol2 = tol * tol;
   Evaluation &e = r.at;
   bool evaluated = false;
+  bool unit = true;  // n normalised (else: the unnormalised sum of the last small Newton step)
+  StepResult st;
   for (int it = 0; it < settings.max_iterations; ++it) {
-    fn.evaluate(n, e);
+    evaluate_iterate(fn, n, unit, e);
     evaluated = true;
     r.iterations = it + 1;
     if (e.f < 0.0) {  // a separating direction: no contact
@@ -134,55 +223,20 @@ SearchResult newton_on_sphere(const OverlapFunction &fn, const Vec3 &start, doub
       r.overlap = e.f;
       return r;
     }
-    const double gn = dot3(e.g, n);
-    const Vec3 gt{e.g[0] - gn * n[0], e.g[1] - gn * n[1], e.g[2] - gn * n[2]};
-    const double gt2 = dot3(gt, gt);
-    if (gt2 <= tol2) {
+    iteration_step(fn, e, n, scale, tol2, st);
+    if (st.converged) {
       r.converged = true;
       break;
     }
-    double a[6];
-    fn.hessian(e, a);
-    const double c = e.f + scale;  // A = H - f I + (f + L) n n^T
-    a[0] += c * n[0] * n[0] - e.f;
-    a[1] += c * n[1] * n[1] - e.f;
-    a[2] += c * n[2] * n[2] - e.f;
-    a[3] += c * n[0] * n[1];
-    a[4] += c * n[0] * n[2];
-    a[5] += c * n[1] * n[2];
-    // adjugate (cofactors) of the symmetric A
-    const double c00 = a[1] * a[2] - a[5] * a[5], c11 = a[0] * a[2] - a[4] * a[4],
-                 c22 = a[0] * a[1] - a[3] * a[3], c01 = a[4] * a[5] - a[3] * a[2],
-                 c02 = a[3] * a[5] - a[4] * a[1], c12 = a[3] * a[4] - a[0] * a[5];
-    const double det = a[0] * c00 + a[3] * c01 + a[4] * c02;
-    const bool newton_step = det > 0.0 && a[0] + a[1] + a[2] - scale > 0.0;
-    Vec3 step;
-    if (newton_step) {  // -A^-1 g_t
-      const double inv = -1.0 / det;
-      step = {inv * (c00 * gt[0] + c01 * gt[1] + c02 * gt[2]),
-              inv * (c01 * gt[0] + c11 * gt[1] + c12 * gt[2]),
-              inv * (c02 * gt[0] + c12 * gt[1] + c22 * gt[2])};
-    } else {  // gradient step, ~ one radian per unit of the scale
-      const double inv = -1.0 / scale;
-      step = {inv * gt[0], inv * gt[1], inv * gt[2]};
-    }
-    const double max_step = 0.5;  // radians
-    double step2 = dot3(step, step);
-    if (step2 > max_step * max_step) {
-      const double shrink = max_step / std::sqrt(step2);
-      for (int k = 0; k < 3; ++k) step[k] *= shrink;
-      step2 = max_step * max_step;
-    }
-    // close to the minimum the decrease of f falls below its round-off before the gradient
-    // reaches the tolerance: take small Newton steps without the line search (quadratic
-    // convergence of the gradient)
-    if (newton_step && step2 < 1e-4) {
-      n = normalized(Vec3{n[0] + step[0], n[1] + step[1], n[2] + step[2]});
+    const Vec3 &step = st.step;
+    if (small_newton_step(st)) {
+      n = Vec3{n[0] + step[0], n[1] + step[1], n[2] + step[2]};  // normalised with the evaluation
+      unit = false;
       evaluated = false;
       continue;
     }
     // backtracking (Armijo) line search
-    const double slope = dot3(gt, step);
+    const double slope = dot3(st.gt, step);
     bool accepted = false;
     for (double t = 1.0; t > 1e-12; t *= 0.5) {
       const Vec3 trial = normalized(Vec3{n[0] + t * step[0], n[1] + t * step[1], n[2] + t * step[2]});
@@ -196,17 +250,22 @@ SearchResult newton_on_sphere(const OverlapFunction &fn, const Vec3 &start, doub
     evaluated = false;
     if (!accepted) {
       // no decrease representable in floating point: converged if the gradient is tiny
-      r.converged = gt2 <= 1e-16 * scale * scale;  // |g_t| <= 1e-8 L
+      r.converged = st.gt2 <= 1e-16 * scale * scale;  // |g_t| <= 1e-8 L
       evaluated = true;  // e is still the evaluation at n
       break;
     }
   }
+  if (!evaluated) evaluate_iterate(fn, n, unit, e);  // iteration limit reached after a step
   r.normal = n;
-  if (!evaluated) fn.evaluate(n, e);  // iteration limit reached after a step
   r.overlap = e.f;
   if (r.overlap < 0.0) r.separated = true;
   return r;
 }
+
+// The geometry of a touching pair from the search's last evaluation e, at the minimiser: support
+// points x_A(n) = c_A + M_A n / s_A, x_B(-n) = c_B - M_B n / s_B, and R* from the curvatures there.
+inline void touching_geometry(const PreparedEllipsoid &pa, const PreparedEllipsoid &pb,
+                              const Evaluation &e, int iterations, ContactGeometry &out);
 
 // R* from the curvature tensors: K = s E^T Q E at the support point of direction n (s =
 // sqrt(n^T M n), E = (e1, e2) a basis of the tangent plane), so K_A + K_B = E^T W E with
@@ -220,6 +279,23 @@ inline double contact_radius(const double *w, const Vec3 &n) {
   const double det = c00 * n[0] * n[0] + c11 * n[1] * n[1] + c22 * n[2] * n[2] +
                      2.0 * (c01 * n[0] * n[1] + c02 * n[0] * n[2] + c12 * n[1] * n[2]);
   return 1.0 / std::sqrt(det);
+}
+
+inline void touching_geometry(const PreparedEllipsoid &pa, const PreparedEllipsoid &pb,
+                              const Evaluation &e, int iterations, ContactGeometry &out) {
+  out.touching = true;
+  out.overlap = e.f;
+  out.normal = e.n;
+  out.separation = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    out.surface_a[k] = pa.centre[k] + e.man[k] / e.sa;
+    out.surface_b[k] = pb.centre[k] - e.mbn[k] / e.sb;
+    out.point[k] = 0.5 * (out.surface_a[k] + out.surface_b[k]);
+  }
+  double w[6];
+  for (int k = 0; k < 6; ++k) w[k] = e.sa * pa.inverse[k] + e.sb * pb.inverse[k];
+  out.contact_radius = contact_radius(w, e.n);
+  out.iterations = iterations;
 }
 
 }  // namespace
@@ -343,23 +419,8 @@ void EllipsoidContactDetector::detect_into(const PreparedEllipsoid &pa, const Pr
     }
   }
 
-  const double delta = best.overlap;
-  if (!(delta > 0.0)) return;
-  // the search's last evaluation is at the minimiser: support points x_A(n) = c_A + M_A n / s_A,
-  // x_B(-n) = c_B - M_B n / s_B, and the curvatures at them
-  const Evaluation &e = best.at;
-  out.touching = true;
-  out.overlap = delta;
-  out.normal = e.n;
-  for (int k = 0; k < 3; ++k) {
-    out.surface_a[k] = pa.centre[k] + e.man[k] / e.sa;
-    out.surface_b[k] = pb.centre[k] - e.mbn[k] / e.sb;
-    out.point[k] = 0.5 * (out.surface_a[k] + out.surface_b[k]);
-  }
-  double w[6];
-  for (int k = 0; k < 6; ++k) w[k] = e.sa * pa.inverse[k] + e.sb * pb.inverse[k];
-  out.contact_radius = contact_radius(w, e.n);
-  out.iterations = best.iterations;
+  if (!(best.overlap > 0.0)) return;
+  touching_geometry(pa, pb, best.at, best.iterations, out);
 }
 
 ContactGeometry EllipsoidContactDetector::detect_plane(const EllipsoidPose &pa,

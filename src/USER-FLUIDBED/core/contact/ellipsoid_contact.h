@@ -174,6 +174,7 @@ class EllipsoidContactDetector {
   void detect_into(const PreparedEllipsoid &a, const PreparedEllipsoid &b, const Vec3 *warm_normal,
                    ContactGeometry &out);
 
+
   // Ellipsoid A against the plane through plane_point with unit normal wall_normal pointing from
   // the wall into the domain (towards the particle's side). The returned normal points into the
   // wall (-wall_normal).
