@@ -291,19 +291,13 @@ void PairFluidbedHertzEllipsoid::update_per_atom_kinematics()
       for (int k = 0; k < 4; k++) q_reference[i][k] = b.quat[k];
       motion[i] = 0.0;
     } else if (skip_valid) {
-      // mu_i = |x_i - x_ref| + a_max ||R_i - R_ref|| bounds the change of the atom's support
-      // function h(n) = n.x + h_body(R^T n) along any fixed unit n since the build (h_body is
-      // Lipschitz with constant a_max); ||R - R_ref|| = 2 sin(theta/2) = 2 sqrt(1 - c^2) with
-      // c = |q.q_ref|, plus 1e-7 for the round-off of 1 - c^2. Spheres: translation only.
-      const double dx = x[i][0] - x_reference[i][0], dy = x[i][1] - x_reference[i][1],
-                   dz = x[i][2] - x_reference[i][2];
-      double mu = sqrt(dx * dx + dy * dy + dz * dz);
-      if (!sphere) {
-        const double *q = b.quat, *qr = q_reference[i];
-        const double c = q[0] * qr[0] + q[1] * qr[1] + q[2] * qr[2] + q[3] * qr[3];
-        mu += bounding[i] * (2.0 * sqrt(MAX(0.0, 1.0 - c * c)) + 1e-7);
-      }
-      motion[i] = mu;
+      // mu_i bounds the change of the atom's support function along any fixed direction since the
+      // build (core/contact: motion_bound)
+      const double *q = b.quat, *qr = q_reference[i];
+      motion[i] = ct::motion_bound({x[i][0] - x_reference[i][0], x[i][1] - x_reference[i][1],
+                                    x[i][2] - x_reference[i][2]},
+                                   {q[0], q[1], q[2], q[3]}, {qr[0], qr[1], qr[2], qr[3]},
+                                   bounding[i], sphere);
     }
     if (sphere) continue;
     prepared_index[i] = static_cast<int>(prepared.size());

@@ -288,8 +288,8 @@ inline void touching_geometry(const PreparedEllipsoid &pa, const PreparedEllipso
   out.normal = e.n;
   out.separation = 0.0;
   for (int k = 0; k < 3; ++k) {
-    out.surface_a[k] = pa.centre[k] + e.man[k] / e.sa;
-    out.surface_b[k] = pb.centre[k] - e.mbn[k] / e.sb;
+    out.surface_a[k] = pa.centre[k] + e.man[k] * e.ia;
+    out.surface_b[k] = pb.centre[k] - e.mbn[k] * e.ib;
     out.point[k] = 0.5 * (out.surface_a[k] + out.surface_b[k]);
   }
   double w[6];

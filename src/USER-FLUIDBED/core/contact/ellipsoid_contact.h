@@ -138,6 +138,27 @@ inline bool certainly_touching(const PreparedEllipsoid &a, const PreparedEllipso
   return d0 * d0 + d1 * d1 + d2 * d2 < reach * reach;
 }
 
+// Conservative advancement of a pair apart (pair fluidbed/hertz/ellipsoid): along a fixed unit n
+// the support function of a body, h(n) = n.c + h_body(R^T n), changes between two poses by at most
+//   |c - c_ref| + a_max ||R - R_ref||,
+// since h_body is Lipschitz with constant a_max (the largest semi-axis) and |R^T n - R_ref^T n| <=
+// ||R - R_ref|| = 2 sin(theta/2) = 2 sqrt(1 - c^2), c = |q.q_ref| (theta the rotation angle between
+// the poses). This is that bound from a reference pose (plus 1e-7 a_max for the round-off of
+// 1 - c^2); spheres (orientation-free support function) pass sphere = true. By the triangle
+// inequality the change between any two poses is at most the sum of their bounds from the same
+// reference, so a direction n with overlap f(n) = -g < 0 at one pose still separates at a later one
+// while mu_A(later) + mu_B(later) < g - mu_A(then) - mu_B(then).
+inline double motion_bound(const Vec3 &dx, const Quat &q, const Quat &q_ref, double bound,
+                           bool sphere) {
+  double mu = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
+  if (!sphere) {
+    const double c = q[0] * q_ref[0] + q[1] * q_ref[1] + q[2] * q_ref[2] + q[3] * q_ref[3];
+    const double s2 = 1.0 - c * c;
+    mu += bound * (2.0 * std::sqrt(s2 > 0.0 ? s2 : 0.0) + 1e-7);
+  }
+  return mu;
+}
+
 struct DetectionCounters {
   long long calls = 0;          // pairs passing the bounding-sphere test
   long long newton_runs = 0;    // Newton searches started (all starts)
@@ -173,7 +194,6 @@ class EllipsoidContactDetector {
   // are left as they were.
   void detect_into(const PreparedEllipsoid &a, const PreparedEllipsoid &b, const Vec3 *warm_normal,
                    ContactGeometry &out);
-
 
   // Ellipsoid A against the plane through plane_point with unit normal wall_normal pointing from
   // the wall into the domain (towards the particle's side). The returned normal points into the
