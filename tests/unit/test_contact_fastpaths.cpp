@@ -1,0 +1,365 @@
+// Unit tests of the fast paths of core/contact against the general code they shortcut:
+//  * the sphere-sphere path of pair fluidbed/hertz/ellipsoid (closed-form geometry sphere_contact
+//    + the inline force kernel with per-type-pair constants) against the general search (Newton
+//    on the support-function overlap, closed forms switched off) + HertzMindlinModel::evaluate
+//    with the coefficients, for random sphere pairs, kinematics and tangential histories, both
+//    tangential laws and both lever conventions: forces, torques and the advanced history to
+//    round-off (2e-12, plus the round-off of the radii relative to the overlap: the two paths
+//    compute delta_n with different formulas);
+//  * the precomputed constants and the shared square roots of the kernel against a reference
+//    written here from the per-contact sub-models (hertz_normal_force, langston_*, ...);
+//  * the cheap classifications certainly_apart / certainly_touching against the full detector
+//    for random spheroid pairs (never a wrong verdict), and the motion bound of the conservative
+//    advancement of pairs apart against the exact overlap after random rigid motions.
+#include "contact/ellipsoid_contact.h"
+#include "contact/hertz_mindlin.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace ct = fluidbed::contact;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double norm3(const ct::Vec3 &v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+ct::Quat random_quat(std::mt19937 &rng) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  ct::Quat q{g(rng), g(rng), g(rng), g(rng)};
+  const double s = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  for (double &v : q) v /= s;
+  return q;
+}
+
+ct::Vec3 random_unit(std::mt19937 &rng) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  ct::Vec3 v{g(rng), g(rng), g(rng)};
+  const double s = norm3(v);
+  for (double &c : v) c /= s;
+  return v;
+}
+
+// largest |a - b| over the components, relative to the largest |b| (or an absolute floor)
+double rel_diff(const ct::Vec3 &a, const ct::Vec3 &b, double floor) {
+  double d = 0.0, s = floor;
+  for (int k = 0; k < 3; ++k) {
+    d = std::max(d, std::fabs(a[k] - b[k]));
+    s = std::max(s, std::fabs(b[k]));
+  }
+  return d / s;
+}
+
+struct Case {
+  ct::Vec3 ca, cb;
+  double ra, rb;
+  ct::ContactKinematics kin;
+  double history[3];
+  ct::InteractionCoefficients coeff;
+};
+
+Case random_sphere_case(std::mt19937 &rng) {
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  Case c;
+  c.ra = 0.3e-3 + 0.7e-3 * uni(rng);
+  c.rb = 0.3e-3 + 0.7e-3 * uni(rng);
+  const ct::Vec3 u = random_unit(rng);
+  const double overlap = (1e-4 + 0.05 * uni(rng)) * std::min(c.ra, c.rb);
+  const double dist = c.ra + c.rb - overlap;
+  c.ca = {1e-2 * uni(rng), 1e-2 * uni(rng), 1e-2 * uni(rng)};
+  c.cb = {c.ca[0] + dist * u[0], c.ca[1] + dist * u[1], c.ca[2] + dist * u[2]};
+  c.kin.x_i = c.ca;
+  c.kin.x_j = c.cb;
+  for (int k = 0; k < 3; ++k) {
+    c.kin.v_i[k] = 0.1 * (uni(rng) - 0.5);
+    c.kin.v_j[k] = 0.1 * (uni(rng) - 0.5);
+    c.kin.omega_i[k] = 200.0 * (uni(rng) - 0.5);
+    c.kin.omega_j[k] = 200.0 * (uni(rng) - 0.5);
+  }
+  c.kin.meff = 1e-6 * (0.2 + uni(rng));
+  // a tangential history from small (sticking) to beyond delta_t,max (sliding)
+  const double mag = overlap * 0.3 * std::pow(10.0, -3.0 + 3.5 * uni(rng));
+  const ct::Vec3 t = random_unit(rng);
+  for (int k = 0; k < 3; ++k) c.history[k] = mag * t[k];
+  c.coeff.youngs_modulus = 1e6 * (1.0 + 50.0 * uni(rng));
+  c.coeff.poisson_ratio = 0.45 * uni(rng);
+  c.coeff.friction = uni(rng) < 0.1 ? 0.0 : 0.6 * uni(rng);
+  c.coeff.normal_damping = uni(rng);
+  c.coeff.tangential_damping = uni(rng);
+  c.coeff.rolling_friction = uni(rng) < 0.3 ? 0.0 : 1e-4 * uni(rng);
+  return c;
+}
+
+ct::EllipsoidPose sphere_pose(const ct::Vec3 &c, double r) {
+  ct::EllipsoidPose p;
+  p.centre = c;
+  p.semi = {r, r, r};
+  return p;
+}
+
+// forces relative to |F|, torques relative to the lever scale |F| r_max (a frictionless sphere
+// contact has a torque that is round-off of that scale), history relative to its length
+void expect_same_forces(const ct::ContactForces &fast, const double *h_fast,
+                        const ct::ContactForces &general, const double *h_general, double r_max,
+                        double tol, int trial) {
+  const double fscale = norm3(general.force_i) + 1e-300;
+  EXPECT_LE(rel_diff(fast.force_i, general.force_i, fscale), tol) << "trial " << trial;
+  const double tscale = fscale * r_max;
+  EXPECT_LE(rel_diff(fast.torque_i, general.torque_i, tscale), tol) << "trial " << trial;
+  EXPECT_LE(rel_diff(fast.torque_j, general.torque_j, tscale), tol) << "trial " << trial;
+  EXPECT_NEAR(fast.normal_elastic, general.normal_elastic, tol * std::fabs(general.normal_elastic))
+      << "trial " << trial;
+  EXPECT_EQ(fast.sliding, general.sliding) << "trial " << trial;
+  const ct::Vec3 hf{h_fast[0], h_fast[1], h_fast[2]}, hg{h_general[0], h_general[1], h_general[2]};
+  EXPECT_LE(rel_diff(hf, hg, norm3(hg) + 1e-300), tol) << "trial " << trial;
+}
+
+}  // namespace
+
+// The sphere path of the pair style against the general detector (Newton search on spheres) and
+// the general model entry point, warm-started at the centre line as the pair's history would be.
+TEST(ContactFastPaths, SpherePathMatchesGeneralSearchAndModel) {
+  std::mt19937 rng(20261213);
+  ct::DetectionSettings general_settings;
+  general_settings.sphere_closed_form = false;
+  ct::EllipsoidContactDetector general(general_settings);
+  const ct::TangentialModel laws[2] = {ct::TangentialModel::Langston, ct::TangentialModel::Mindlin};
+  const ct::LeverConvention levers[2] = {ct::LeverConvention::ContactPoint,
+                                         ct::LeverConvention::LammpsGranular};
+  int sliding = 0, sticking = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const Case c = random_sphere_case(rng);
+    ct::ModelOptions options;
+    options.tangential = laws[trial % 2];
+    options.lever = levers[(trial / 2) % 2];
+    options.normal_damping_prefactor = (trial / 4) % 2 ? 6.0 : 8.0;
+    const bool update = (trial / 8) % 4 != 0;
+    const ct::HertzMindlinModel model(options);
+
+    // fast path (as compute_pairs for two spheres)
+    ct::ContactGeometry gf;
+    ASSERT_TRUE(ct::sphere_contact(c.ca, c.ra, c.cb, c.rb, gf)) << "trial " << trial;
+    double hf[3] = {c.history[0], c.history[1], c.history[2]};
+    const ct::ContactForces ff =
+        ct::evaluate_contact(gf, c.kin, ct::model_constants(c.coeff), options, 2e-6, hf, update);
+
+    // general path: support-function search from the centre line (computed independently)
+    const ct::Vec3 d{c.cb[0] - c.ca[0], c.cb[1] - c.ca[1], c.cb[2] - c.ca[2]};
+    const double dist = norm3(d);
+    const ct::Vec3 warm{d[0] / dist, d[1] / dist, d[2] / dist};
+    const ct::ContactGeometry gg = general.detect(sphere_pose(c.ca, c.ra), sphere_pose(c.cb, c.rb), &warm);
+    ASSERT_TRUE(gg.touching) << "trial " << trial;
+    // delta = r_a + r_b - |d| (closed form) and h_A(n) + h_B(-n) - n.d (search) agree to the
+    // round-off of the radii; the forces (~ delta^3/2) to that relative to delta
+    const double round_off = 1e-15 * (c.ra + c.rb);
+    const double tol = 2e-12 + 2.0 * round_off / gg.overlap;
+    EXPECT_NEAR(gf.overlap, gg.overlap, round_off) << "trial " << trial;
+    EXPECT_NEAR(gf.contact_radius, gg.contact_radius, 1e-12 * gg.contact_radius) << "trial " << trial;
+    EXPECT_LE(rel_diff(gf.normal, gg.normal, 1.0), 1e-13) << "trial " << trial;
+    EXPECT_LE(rel_diff(gf.point, gg.point, 1e-3), 1e-12) << "trial " << trial;
+    double hg[3] = {c.history[0], c.history[1], c.history[2]};
+    const ct::ContactForces fg = model.evaluate(gg, c.kin, c.coeff, 2e-6, hg, update);
+    expect_same_forces(ff, hf, fg, hg, std::max(c.ra, c.rb), tol, trial);
+    (fg.sliding ? sliding : sticking)++;
+  }
+  EXPECT_GT(sliding, 400);
+  EXPECT_GT(sticking, 400);
+  EXPECT_EQ(general.counters().failures, 0);
+}
+
+// The same with the general search started off the centre line (1e-4 rad): the Newton search
+// itself converges to the closed form (within its gradient tolerance, 1e-10 of the radius).
+TEST(ContactFastPaths, SpherePathMatchesNewtonFromPerturbedStart) {
+  std::mt19937 rng(77);
+  ct::DetectionSettings general_settings;
+  general_settings.sphere_closed_form = false;
+  ct::EllipsoidContactDetector general(general_settings);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const Case c = random_sphere_case(rng);
+    ct::ContactGeometry gf;
+    ASSERT_TRUE(ct::sphere_contact(c.ca, c.ra, c.cb, c.rb, gf));
+    const ct::Vec3 t = random_unit(rng);
+    ct::Vec3 warm{gf.normal[0] + 1e-4 * t[0], gf.normal[1] + 1e-4 * t[1], gf.normal[2] + 1e-4 * t[2]};
+    const ct::ContactGeometry gg = general.detect(sphere_pose(c.ca, c.ra), sphere_pose(c.cb, c.rb), &warm);
+    ASSERT_TRUE(gg.touching) << "trial " << trial;
+    EXPECT_LE(rel_diff(gf.normal, gg.normal, 1.0), 1e-9) << "trial " << trial;
+    EXPECT_NEAR(gf.overlap, gg.overlap, 1e-15 * (c.ra + c.rb)) << "trial " << trial;
+    EXPECT_NEAR(gf.contact_radius, gg.contact_radius, 1e-9 * gg.contact_radius) << "trial " << trial;
+    ct::ModelOptions options;
+    const ct::HertzMindlinModel model(options);
+    double hf[3] = {c.history[0], c.history[1], c.history[2]};
+    double hg[3] = {c.history[0], c.history[1], c.history[2]};
+    const ct::ContactForces ff =
+        ct::evaluate_contact(gf, c.kin, ct::model_constants(c.coeff), options, 2e-6, hf, true);
+    const ct::ContactForces fg = model.evaluate(gg, c.kin, c.coeff, 2e-6, hg, true);
+    expect_same_forces(ff, hf, fg, hg, std::max(c.ra, c.rb), 1e-7, trial);
+  }
+}
+
+// The kernel (precomputed constants, shared square roots) against the per-contact sub-models of
+// thesis Table 4-1 assembled here: Langston tangential law, contact-point levers.
+TEST(ContactFastPaths, KernelMatchesSubModels) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 2000; ++trial) {
+    Case c = random_sphere_case(rng);
+    if (c.coeff.friction == 0.0) c.coeff.friction = 0.3;
+    ct::ContactGeometry g;
+    ASSERT_TRUE(ct::sphere_contact(c.ca, c.ra, c.cb, c.rb, g));
+    const ct::ModelOptions options;  // Langston, contact point, P = 8
+    double h[3] = {c.history[0], c.history[1], c.history[2]};
+    const ct::ContactForces f =
+        ct::evaluate_contact(g, c.kin, ct::model_constants(c.coeff), options, 0.0, h, false);
+
+    // reference from the sub-models (history not advanced: dt = 0, no update)
+    auto sub = [](const ct::Vec3 &a, const ct::Vec3 &b) { return ct::Vec3{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
+    auto cross = [](const ct::Vec3 &a, const ct::Vec3 &b) {
+      return ct::Vec3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    };
+    auto dot = [](const ct::Vec3 &a, const ct::Vec3 &b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+    const ct::Vec3 li = sub(g.point, c.kin.x_i), lj = sub(g.point, c.kin.x_j);
+    const ct::Vec3 wi = cross(c.kin.omega_i, li), wj = cross(c.kin.omega_j, lj);
+    ct::Vec3 u;
+    for (int k = 0; k < 3; ++k) u[k] = c.kin.v_i[k] + wi[k] - c.kin.v_j[k] - wj[k];
+    const double un = dot(u, g.normal);
+    ct::Vec3 ut;
+    for (int k = 0; k < 3; ++k) ut[k] = u[k] - un * g.normal[k];
+    const double estar = ct::effective_modulus(c.coeff.youngs_modulus, c.coeff.poisson_ratio);
+    const double fcn = ct::hertz_normal_force(estar, g.contact_radius, g.overlap);
+    const double eta_n = ct::normal_damping_coefficient(c.coeff.normal_damping, 8.0, c.kin.meff,
+                                                        estar, g.contact_radius, g.overlap);
+    const double dtmax = ct::langston_max_tangential_displacement(c.coeff.friction,
+                                                                  c.coeff.poisson_ratio, g.overlap);
+    const double hm = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+    ct::Vec3 ft;
+    if (hm >= dtmax) {
+      for (int k = 0; k < 3; ++k) ft[k] = -c.coeff.friction * fcn * h[k] / hm;
+    } else {
+      const double fet = ct::langston_tangential_elastic_force(c.coeff.friction, fcn, hm, dtmax);
+      const double eta_t = ct::langston_tangential_damping_coefficient(
+          c.coeff.tangential_damping, c.coeff.friction, c.kin.meff, fcn, hm, dtmax);
+      for (int k = 0; k < 3; ++k) ft[k] = -fet * h[k] / hm - eta_t * ut[k];
+    }
+    ct::Vec3 force;
+    for (int k = 0; k < 3; ++k) force[k] = -(fcn + eta_n * un) * g.normal[k] + ft[k];
+    const ct::Vec3 roll = ct::rolling_friction_torque(c.coeff.rolling_friction, fcn,
+                                                      sub(c.kin.omega_i, c.kin.omega_j));
+    const ct::Vec3 ti0 = cross(li, force);
+    const ct::Vec3 tj0 = cross(lj, ct::Vec3{-force[0], -force[1], -force[2]});
+    ct::Vec3 ti, tj;
+    for (int k = 0; k < 3; ++k) {
+      ti[k] = ti0[k] + roll[k];
+      tj[k] = tj0[k] - roll[k];
+    }
+    EXPECT_LE(rel_diff(f.force_i, force, norm3(force)), 1e-13) << "trial " << trial;
+    const double tscale = norm3(force) * std::max(c.ra, c.rb);
+    EXPECT_LE(rel_diff(f.torque_i, ti, tscale), 1e-12) << "trial " << trial;
+    EXPECT_LE(rel_diff(f.torque_j, tj, tscale), 1e-12) << "trial " << trial;
+    EXPECT_EQ(f.normal_elastic, fcn) << "trial " << trial;
+  }
+}
+
+// No wrong verdict of the cheap tests before the search: certainly_apart => the detector finds no
+// contact, certainly_touching => it finds one; random spheroid pairs (AR 0.3 - 3, random
+// orientations) from deep overlap to clear separation.
+TEST(ContactFastPaths, RejectionTestsAgreeWithDetector) {
+  std::mt19937 rng(31415);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  ct::EllipsoidContactDetector detector;
+  int apart = 0, touching = 0, undecided = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    ct::EllipsoidPose a, b;
+    const double ara = 0.3 + 2.7 * uni(rng), arb = 0.3 + 2.7 * uni(rng);
+    a.semi = {1.0, 1.0, ara};
+    b.semi = {0.7, 0.7, 0.7 * arb};
+    if (trial % 5 == 0) b.semi = {0.8, 0.8, 0.8};  // sphere partners too
+    a.quat = random_quat(rng);
+    b.quat = random_quat(rng);
+    const double reach = ct::bounding_radius(a) + ct::bounding_radius(b);
+    const ct::Vec3 u = random_unit(rng);
+    const double dist = reach * (0.2 + 0.9 * uni(rng));
+    a.centre = {0.1, -0.2, 0.3};
+    b.centre = {a.centre[0] + dist * u[0], a.centre[1] + dist * u[1], a.centre[2] + dist * u[2]};
+    const ct::PreparedEllipsoid pa = ct::prepare(a), pb = ct::prepare(b);
+    const ct::ContactGeometry g = detector.detect(pa, pb);  // no warm start: multi-start search
+    const bool is_apart = ct::certainly_apart(pa, pb), is_touching = ct::certainly_touching(pa, pb);
+    EXPECT_FALSE(is_apart && is_touching) << "trial " << trial;
+    if (is_apart) {
+      EXPECT_FALSE(g.touching) << "trial " << trial << " certainly apart but touching, depth " << g.overlap;
+      ++apart;
+    } else if (is_touching) {
+      EXPECT_TRUE(g.touching) << "trial " << trial << " certainly touching but apart";
+      ++touching;
+    } else {
+      ++undecided;
+    }
+  }
+  EXPECT_GT(apart, 1000);
+  EXPECT_GT(touching, 1000);
+  EXPECT_GT(undecided, 1000);
+  EXPECT_EQ(detector.counters().failures, 0);
+}
+
+// The motion bound of the conservative advancement: after random rigid motions of both bodies
+// from a reference pose, the overlap along the old separating direction never exceeds
+// f_ref(n) + mu_A(then) + mu_A(now) + mu_B(then) + mu_B(now) (two intermediate poses, as in the
+// pair style: the margin is taken at one pose and used at a later one).
+TEST(ContactFastPaths, MotionBoundHolds) {
+  std::mt19937 rng(2718);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  ct::EllipsoidContactDetector detector;
+  auto support_overlap = [](const ct::EllipsoidPose &a, const ct::EllipsoidPose &b, const ct::Vec3 &n) {
+    const ct::PreparedEllipsoid pa = ct::prepare(a), pb = ct::prepare(b);
+    const ct::Vec3 d{b.centre[0] - a.centre[0], b.centre[1] - a.centre[1], b.centre[2] - a.centre[2]};
+    return ct::support_overlap(pa, pb, n, d);
+  };
+  auto moved = [&](const ct::EllipsoidPose &p, double step, double angle) {
+    ct::EllipsoidPose m = p;
+    const ct::Vec3 t = random_unit(rng), axis = random_unit(rng);
+    for (int k = 0; k < 3; ++k) m.centre[k] += step * uni(rng) * t[k];
+    const double th = angle * uni(rng);
+    const ct::Quat r{std::cos(th / 2), std::sin(th / 2) * axis[0], std::sin(th / 2) * axis[1],
+                     std::sin(th / 2) * axis[2]};
+    const ct::Quat &q = p.quat;  // m.quat = r * q
+    m.quat = {r[0] * q[0] - r[1] * q[1] - r[2] * q[2] - r[3] * q[3],
+              r[0] * q[1] + r[1] * q[0] + r[2] * q[3] - r[3] * q[2],
+              r[0] * q[2] - r[1] * q[3] + r[2] * q[0] + r[3] * q[1],
+              r[0] * q[3] + r[1] * q[2] - r[2] * q[1] + r[3] * q[0]};
+    return m;
+  };
+  auto mu = [](const ct::EllipsoidPose &now, const ct::EllipsoidPose &ref) {
+    const bool sphere = now.semi[0] == now.semi[1] && now.semi[1] == now.semi[2];
+    return ct::motion_bound({now.centre[0] - ref.centre[0], now.centre[1] - ref.centre[1],
+                             now.centre[2] - ref.centre[2]},
+                            now.quat, ref.quat, ct::bounding_radius(now), sphere);
+  };
+  int tested = 0, tight = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    ct::EllipsoidPose a, b;
+    a.semi = {1.0, 1.0, 0.3 + 2.7 * uni(rng)};
+    b.semi = trial % 4 == 0 ? ct::Vec3{0.9, 0.9, 0.9} : ct::Vec3{0.8, 0.8, 0.8 * (0.3 + 2.7 * uni(rng))};
+    a.quat = random_quat(rng);
+    b.quat = random_quat(rng);
+    const ct::Vec3 u = random_unit(rng);
+    const double dist = (ct::bounding_radius(a) + ct::bounding_radius(b)) * (0.6 + 0.4 * uni(rng));
+    b.centre = {dist * u[0], dist * u[1], dist * u[2]};
+    const ct::PreparedEllipsoid pa = ct::prepare(a), pb = ct::prepare(b);
+    const ct::ContactGeometry g = detector.detect(pa, pb);
+    if (g.touching || !(g.separation > 0.0)) continue;
+    ++tested;
+    // the scale of the motions: from tiny to far beyond the gap
+    const double step = g.separation * std::pow(10.0, -3.0 + 4.0 * uni(rng));
+    const double angle = std::min(kPi, std::pow(10.0, -6.0 + 6.0 * uni(rng)));
+    const ct::EllipsoidPose a1 = moved(a, step, angle), b1 = moved(b, step, angle);  // margin taken
+    const ct::EllipsoidPose a2 = moved(a1, step, angle), b2 = moved(b1, step, angle);  // used
+    const double f1 = support_overlap(a1, b1, g.normal), f2 = support_overlap(a2, b2, g.normal);
+    const double bound = f1 + mu(a1, a) + mu(b1, b) + mu(a2, a) + mu(b2, b);
+    EXPECT_LE(f2, bound + 1e-14) << "trial " << trial;
+    if (bound - f2 < 0.5 * (bound - f1)) ++tight;
+  }
+  EXPECT_GT(tested, 2000);
+  EXPECT_GT(tight, 10);  // the bound is not vacuous
+}
