@@ -371,25 +371,18 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-#if defined(__GNUC__)
-      // the next partner's matrices (the first two cache lines): a search takes longer than the
-      // memory latency, so the load is hidden behind this pair's work
-      if (jj + 1 < jnum) {
-        const int next = prepared_index[jlist[jj + 1] & NEIGHMASK];
-        if (next >= 0) {
-          const char *p = reinterpret_cast<const char *>(&prepared[next]);
-          __builtin_prefetch(p);
-          __builtin_prefetch(p + 64);
-        }
-      }
-#endif
       double *history = &allhistory[kHistorySize * jj];
       const double delx = x_i[0] - x[j][0], dely = x_i[1] - x[j][1], delz = x_i[2] - x[j][2];
       const double rsq = delx * delx + dely * dely + delz * delz;
       const double reach = bound_i + bounding[j];
       if (rsq >= reach * reach) {  // bounding spheres apart (the exact test for two spheres)
-        touch[jj] = 0;
-        for (int k = 0; k < kHistorySize; k++) history[k] = 0.0;
+        // no history (zero already for most such pairs: only read then, not rewritten; a pair
+        // apart has history[1], history[2] = 0)
+        if (touch[jj] || history[0] != 0.0 || history[3] != 0.0 || history[4] != 0.0 ||
+            history[5] != 0.0) {
+          touch[jj] = 0;
+          for (int k = 0; k < kHistorySize; k++) history[k] = 0.0;
+        }
         continue;
       }
       if (ellipsoid[j] < 0)
@@ -417,7 +410,8 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
         // warm start: the last common normal, or the last separating direction of a pair apart
         const ct::Vec3 warm{history[3], history[4], history[5]};
         const bool have_warm = warm[0] * warm[0] + warm[1] * warm[1] + warm[2] * warm[2] > 0.25;
-        const ct::DetectionCounters before = detector.counters();
+        const long long ms = detector.counters().multistarts, fb = detector.counters().fallbacks,
+                        fl = detector.counters().failures;
         // a sphere meeting an ellipsoid: its (orientation-free) matrices on the fly
         const ct::PreparedEllipsoid *pi = nullptr, *pj = nullptr;
         if (sphere_i) {
@@ -435,9 +429,11 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
         }
         detector.detect_into(*pi, *pj, have_warm ? &warm : nullptr, g);
         const ct::DetectionCounters &after = detector.counters();
-        weighted[OUT_MULTISTARTS] += share * (after.multistarts - before.multistarts);
-        weighted[OUT_FALLBACKS] += share * (after.fallbacks - before.fallbacks);
-        weighted[OUT_FAILURES] += share * (after.failures - before.failures);
+        if (after.multistarts != ms || after.fallbacks != fb || after.failures != fl) {
+          weighted[OUT_MULTISTARTS] += share * (after.multistarts - ms);
+          weighted[OUT_FALLBACKS] += share * (after.fallbacks - fb);
+          weighted[OUT_FAILURES] += share * (after.failures - fl);
+        }
       }
       if (PROFILE) weighted[OUT_DETECT_TIME] += seconds(t0, Clock::now());
       if (!g.touching) {
