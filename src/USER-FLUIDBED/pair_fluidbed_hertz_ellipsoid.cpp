@@ -32,8 +32,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <cstdlib>
-#include <cstdio>
 
 using namespace LAMMPS_NS;
 namespace ct = fluidbed::contact;
@@ -69,7 +67,6 @@ PairFluidbedHertzEllipsoid::PairFluidbedHertzEllipsoid(LAMMPS *lmp) :
 PairFluidbedHertzEllipsoid::~PairFluidbedHertzEllipsoid()
 {
   if (copymode) return;
-  if (getenv("FBSTATS")) fprintf(stderr, "STATS calls %lld newton_runs %lld multistarts %lld iters %lld\n", detector.counters().calls, detector.counters().newton_runs, detector.counters().multistarts, detector.counters().iterations);
   delete[] pvector;
   if (!fix_history)
     modify->delete_fix("NEIGH_HISTORY_FBHE_DUMMY" + std::to_string(instance_me));
