@@ -75,24 +75,6 @@ struct OverlapFunction {
   double value(const Vec3 &n) const {
     return std::sqrt(dot3(n, sym_mul(ma, n))) + std::sqrt(dot3(n, sym_mul(mb, n))) - dot3(n, d);
   }
-  // f is positively homogeneous of degree 1 and g of degree 0: the evaluation at an unnormalised
-  // m = |m| n gives the one at n by scaling (f, s, M n by 1/|m|, 1/s by |m|; g unchanged), so a
-  // Newton step's normalisation runs alongside the next evaluation instead of before it
-  void evaluate_unnormalised(const Vec3 &m, Evaluation &e) const {
-    const double len2 = dot3(m, m);
-    evaluate(m, e);
-    const double len = std::sqrt(len2), inv = 1.0 / len;
-    for (int k = 0; k < 3; ++k) {
-      e.n[k] *= inv;
-      e.man[k] *= inv;
-      e.mbn[k] *= inv;
-    }
-    e.sa *= inv;
-    e.sb *= inv;
-    e.f *= inv;
-    e.ia *= len;
-    e.ib *= len;
-  }
   void evaluate(const Vec3 &n, Evaluation &e) const {
     e.n = n;
     e.man = sym_mul(ma, n);
@@ -192,15 +174,13 @@ inline Vec3 start_direction(const Vec3 &start) {
   return std::fabs(start2 - 1.0) < 1e-14 ? start : normalized(start);
 }
 
-// the evaluation at n, or at the unnormalised n of a small Newton step (then normalised with it)
+// the evaluation at n, normalised first after a small Newton step (n + step)
 inline void evaluate_iterate(const OverlapFunction &fn, Vec3 &n, bool &unit, Evaluation &e) {
-  if (unit) {
-    fn.evaluate(n, e);
-  } else {
-    fn.evaluate_unnormalised(n, e);
-    n = e.n;
+  if (!unit) {
+    n = normalized(n);
     unit = true;
   }
+  fn.evaluate(n, e);
 }
 
 SearchResult newton_on_sphere(const OverlapFunction &fn, const Vec3 &start, double scale,
@@ -230,7 +210,7 @@ SearchResult newton_on_sphere(const OverlapFunction &fn, const Vec3 &start, doub
     }
     const Vec3 &step = st.step;
     if (small_newton_step(st)) {
-      n = Vec3{n[0] + step[0], n[1] + step[1], n[2] + step[2]};  // normalised with the evaluation
+      n = Vec3{n[0] + step[0], n[1] + step[1], n[2] + step[2]};  // normalised before evaluating
       unit = false;
       evaluated = false;
       continue;
