@@ -62,6 +62,7 @@ bool semi_axes_equal(const Vec3 &s) { return s[0] == s[1] && s[1] == s[2]; }
 struct Evaluation {
   Vec3 n;
   Vec3 man, mbn;  // M_A n, M_B n
+  Vec3 p, q;      // M_A n / s_A, M_B n / s_B: the support points relative to the centres
   double sa, sb;  // s_A, s_B
   double ia, ib;  // 1 / s_A, 1 / s_B
   double f;
@@ -84,16 +85,23 @@ struct OverlapFunction {
     e.f = e.sa + e.sb - dot3(n, d);
     e.ia = 1.0 / e.sa;
     e.ib = 1.0 / e.sb;
-    for (int k = 0; k < 3; ++k) e.g[k] = e.man[k] * e.ia + e.mbn[k] * e.ib - d[k];
+    for (int k = 0; k < 3; ++k) {
+      e.p[k] = e.man[k] * e.ia;
+      e.q[k] = e.mbn[k] * e.ib;
+      e.g[k] = e.p[k] + e.q[k] - d[k];
+    }
   }
-  // Hessian H = M_A / s_A - (M_A n)(M_A n)^T / s_A^3 + (same for B), packed symmetric. H n = 0
-  // (f is positively homogeneous of degree 1).
+  // Hessian H = M_A / s_A - (M_A n)(M_A n)^T / s_A^3 + (same for B)
+  //           = (M_A - p p^T) / s_A + (M_B - q q^T) / s_B, packed symmetric. H n = 0 (f is
+  // positively homogeneous of degree 1).
   void hessian(const Evaluation &e, double *h) const {
-    const double ia3 = e.ia * e.ia * e.ia, ib3 = e.ib * e.ib * e.ib;
-    static constexpr int row[6] = {0, 1, 2, 0, 0, 1}, col[6] = {0, 1, 2, 1, 2, 2};
-    for (int k = 0; k < 6; ++k)
-      h[k] = ma[k] * e.ia - e.man[row[k]] * e.man[col[k]] * ia3 + mb[k] * e.ib -
-             e.mbn[row[k]] * e.mbn[col[k]] * ib3;
+    const Vec3 &p = e.p, &q = e.q;
+    h[0] = (ma[0] - p[0] * p[0]) * e.ia + (mb[0] - q[0] * q[0]) * e.ib;
+    h[1] = (ma[1] - p[1] * p[1]) * e.ia + (mb[1] - q[1] * q[1]) * e.ib;
+    h[2] = (ma[2] - p[2] * p[2]) * e.ia + (mb[2] - q[2] * q[2]) * e.ib;
+    h[3] = (ma[3] - p[0] * p[1]) * e.ia + (mb[3] - q[0] * q[1]) * e.ib;
+    h[4] = (ma[4] - p[0] * p[2]) * e.ia + (mb[4] - q[0] * q[2]) * e.ib;
+    h[5] = (ma[5] - p[1] * p[2]) * e.ia + (mb[5] - q[1] * q[2]) * e.ib;
   }
 };
 
@@ -268,8 +276,8 @@ inline void touching_geometry(const PreparedEllipsoid &pa, const PreparedEllipso
   out.normal = e.n;
   out.separation = 0.0;
   for (int k = 0; k < 3; ++k) {
-    out.surface_a[k] = pa.centre[k] + e.man[k] * e.ia;
-    out.surface_b[k] = pb.centre[k] - e.mbn[k] * e.ib;
+    out.surface_a[k] = pa.centre[k] + e.p[k];
+    out.surface_b[k] = pb.centre[k] - e.q[k];
     out.point[k] = 0.5 * (out.surface_a[k] + out.surface_b[k]);
   }
   double w[6];
