@@ -348,17 +348,15 @@ void EllipsoidContactDetector::detect_into(const PreparedEllipsoid &pa, const Pr
     return;
   }
 
-  const Vec3 centre_line = dist > 0.0 ? Vec3{d[0] / dist, d[1] / dist, d[2] / dist}
-                                      : Vec3{0.0, 0.0, 1.0};
   const OverlapFunction fn{pa.shape, pb.shape, d};
   const double scale = std::max(ra, rb);
+  // the centre line: the start without a warm one, and a multi-start candidate
+  auto centre_line = [&]() {
+    return dist > 0.0 ? Vec3{d[0] / dist, d[1] / dist, d[2] / dist} : Vec3{0.0, 0.0, 1.0};
+  };
 
-  bool warm = false;
-  Vec3 start = centre_line;
-  if (warm_normal && dot3(*warm_normal, *warm_normal) > 0.25) {
-    start = *warm_normal;
-    warm = true;
-  }
+  const bool warm = warm_normal && dot3(*warm_normal, *warm_normal) > 0.25;
+  const Vec3 start = warm ? *warm_normal : centre_line();
   ++counters_.newton_runs;
   SearchResult best = newton_on_sphere(fn, start, scale, settings_);
   counters_.iterations += best.iterations;
@@ -384,9 +382,10 @@ void EllipsoidContactDetector::detect_into(const PreparedEllipsoid &pa, const Pr
         candidates[nc++] = dot3(axis, d) >= 0.0 ? axis : Vec3{-axis[0], -axis[1], -axis[2]};
       }
     }
-    candidates[nc++] = normalized(sym_mul(pa.inverse, centre_line));
-    candidates[nc++] = normalized(sym_mul(pb.inverse, centre_line));
-    candidates[nc++] = centre_line;
+    const Vec3 line = centre_line();
+    candidates[nc++] = normalized(sym_mul(pa.inverse, line));
+    candidates[nc++] = normalized(sym_mul(pb.inverse, line));
+    candidates[nc++] = line;
     if (!best.converged) best.overlap = std::numeric_limits<double>::infinity();
     SearchResult best_any = best;
     for (int c = 0; c < nc; ++c) {
