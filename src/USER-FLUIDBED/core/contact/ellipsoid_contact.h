@@ -15,8 +15,10 @@
 //   x_A - x_B = delta_n n.
 //
 // Algorithm: a bounding-sphere test; the closed form for two spheres; otherwise Newton's method on
-// the unit sphere (2-D tangent-plane Newton with a backtracking line search, gradient steps where
-// the reduced Hessian is not positive definite), warm-started from the normal stored with the
+// the unit sphere (tangent-plane Newton with a backtracking line search, gradient steps where the
+// reduced Hessian is not positive definite; the tangent-plane step s = -A^-1 g_t is solved in 3-D
+// with A = H - f I + (f + L) n n^T, equal to H - f I on the plane since H n = 0, so that no basis of
+// the plane is built per iteration), warm-started from the normal stored with the
 // contact history (or the separating direction of a pair that was apart), else started from the
 // centre line. Any iterate with f < 0 ends the search: the pair is apart. f can have several local minima on the
 // sphere (crossed elongated bodies), so a new contact (no warm start) that the first search finds
@@ -28,8 +30,10 @@
 // Curvature: the second fundamental form of the surface x^T Q x = 1 (Q = M^-1, body-centred) at
 // the support point of direction n is K = sqrt(n^T M n) E^T Q E, with E a 2x3 basis of the tangent
 // plane. The relative curvature K_A + K_B has eigenvalues 2A', 2B' (Johnson, Contact Mechanics,
-// Sec. 4.1), hence R* = 1 / (2 sqrt(A'B')) = 1 / sqrt(det(K_A + K_B)). For two spheres this is
-// R1 R2 / (R1 + R2); for a sphere on a plane, R.
+// Sec. 4.1), hence R* = 1 / (2 sqrt(A'B')) = 1 / sqrt(det(K_A + K_B)). K_A + K_B = E^T W E with
+// W = s_A Q_A + s_B Q_B (s = sqrt(n^T M n)), and the determinant of a symmetric W restricted to
+// the plane normal to n is the cofactor n^T adj(W) n, which is how it is computed. For two spheres
+// this is R1 R2 / (R1 + R2); for a sphere on a plane, R.
 #pragma once
 
 #include <array>
