@@ -2,7 +2,6 @@
 // formulation (penetration depth as the minimum over directions of the support-function overlap).
 #include "contact/ellipsoid_contact.h"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,181 +11,279 @@ namespace contact {
 
 namespace {
 
-using Eigen::Matrix2d;
-using Eigen::Matrix3d;
-using Eigen::Vector2d;
-using Eigen::Vector3d;
+// ---- small fixed-size algebra on plain arrays (the search runs per near pair and step) ----------
+inline double dot3(const Vec3 &a, const Vec3 &b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec3 cross3(const Vec3 &a, const Vec3 &b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+inline Vec3 normalized(const Vec3 &v) {
+  const double inv = 1.0 / std::sqrt(dot3(v, v));
+  return {v[0] * inv, v[1] * inv, v[2] * inv};
+}
+// m v for a packed symmetric matrix (xx, yy, zz, xy, xz, yz)
+inline Vec3 sym_mul(const double *m, const Vec3 &v) {
+  return {m[0] * v[0] + m[3] * v[1] + m[4] * v[2], m[3] * v[0] + m[1] * v[1] + m[5] * v[2],
+          m[4] * v[0] + m[5] * v[1] + m[2] * v[2]};
+}
 
-Vector3d to_eigen(const Vec3 &v) { return Vector3d(v[0], v[1], v[2]); }
-Vec3 to_array(const Vector3d &v) { return Vec3{v[0], v[1], v[2]}; }
-
-// Rotation matrix (body -> lab) of the unit quaternion (w, x, y, z).
-Matrix3d rotation_matrix(const Quat &q) {
+// Rotation matrix (body -> lab, row-major) of the unit quaternion (w, x, y, z).
+void rotation_matrix(const Quat &q, double *r) {
   const double w = q[0], x = q[1], y = q[2], z = q[3];
-  Matrix3d r;
-  r << w * w + x * x - y * y - z * z, 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),
-      2.0 * (x * y + w * z), w * w - x * x + y * y - z * z, 2.0 * (y * z - w * x),
-      2.0 * (x * z - w * y), 2.0 * (y * z + w * x), w * w - x * x - y * y + z * z;
-  return r;
+  r[0] = w * w + x * x - y * y - z * z;
+  r[1] = 2.0 * (x * y - w * z);
+  r[2] = 2.0 * (x * z + w * y);
+  r[3] = 2.0 * (x * y + w * z);
+  r[4] = w * w - x * x + y * y - z * z;
+  r[5] = 2.0 * (y * z - w * x);
+  r[6] = 2.0 * (x * z - w * y);
+  r[7] = 2.0 * (y * z + w * x);
+  r[8] = w * w - x * x - y * y + z * z;
+}
+
+// packed R diag(s) R^T
+void rotate_diagonal(const double *r, const double *s, double *m) {
+  auto entry = [&](int i, int j) {
+    return r[3 * i] * s[0] * r[3 * j] + r[3 * i + 1] * s[1] * r[3 * j + 1] +
+           r[3 * i + 2] * s[2] * r[3 * j + 2];
+  };
+  m[0] = entry(0, 0);
+  m[1] = entry(1, 1);
+  m[2] = entry(2, 2);
+  m[3] = entry(0, 1);
+  m[4] = entry(0, 2);
+  m[5] = entry(1, 2);
 }
 
 bool semi_axes_equal(const Vec3 &s) { return s[0] == s[1] && s[1] == s[2]; }
 
-// Eigen view (no copy) of a PreparedEllipsoid's row-major matrices.
-using RowMatrix3d = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
-struct Body {
-  Vector3d centre;
-  Eigen::Map<const RowMatrix3d> rot;
-  Eigen::Map<const RowMatrix3d> shape;    // M = R diag(a^2) R^T
-  Eigen::Map<const RowMatrix3d> inverse;  // Q = M^-1 = R diag(a^-2) R^T
-  explicit Body(const PreparedEllipsoid &p)
-      : centre(p.centre[0], p.centre[1], p.centre[2]), rot(p.rot), shape(p.shape),
-        inverse(p.inverse) {}
+// f(n) = sqrt(n M_A n) + sqrt(n M_B n) - n.d at one direction, with the quantities its gradient
+// g = M_A n / s_A + M_B n / s_B - d (s = sqrt(n M n)), its Hessian, the support points and the
+// curvatures reuse.
+struct Evaluation {
+  Vec3 n;
+  Vec3 man, mbn;  // M_A n, M_B n
+  Vec3 p, q;      // M_A n / s_A, M_B n / s_B: the support points relative to the centres
+  double sa, sb;  // s_A, s_B
+  double ia, ib;  // 1 / s_A, 1 / s_B
+  double f;
+  Vec3 g;
 };
 
-void to_row_major(const Matrix3d &r, double *m) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m[3 * i + j] = r(i, j);
-}
-
-// Orthonormal basis (e1, e2) of the plane normal to the unit vector n.
-void tangent_basis(const Vector3d &n, Vector3d &e1, Vector3d &e2) {
-  const Vector3d helper = std::fabs(n[0]) < 0.6 ? Vector3d(1, 0, 0)
-                          : std::fabs(n[1]) < 0.6 ? Vector3d(0, 1, 0)
-                                                  : Vector3d(0, 0, 1);
-  e1 = (helper - helper.dot(n) * n).normalized();
-  e2 = n.cross(e1);
-}
-
-// f(n) = sqrt(n M_A n) + sqrt(n M_B n) - n.d with gradient and Hessian in R^3.
 struct OverlapFunction {
-  const Eigen::Map<const RowMatrix3d> &ma, &mb;
-  const Vector3d &d;
+  const double *ma, *mb;
+  Vec3 d;
 
-  double value(const Vector3d &n) const {
-    return std::sqrt(n.dot(ma * n)) + std::sqrt(n.dot(mb * n)) - n.dot(d);
+  double value(const Vec3 &n) const {
+    return std::sqrt(dot3(n, sym_mul(ma, n))) + std::sqrt(dot3(n, sym_mul(mb, n))) - dot3(n, d);
   }
-  // value f and gradient g; keeps M_A n, M_B n and the square roots for the Hessian
-  struct Local {
-    Vector3d man, mbn;
-    double sa, sb;
-  };
-  void gradient(const Vector3d &n, double &f, Vector3d &g, Local &l) const {
-    l.man = ma * n;
-    l.mbn = mb * n;
-    l.sa = std::sqrt(n.dot(l.man));
-    l.sb = std::sqrt(n.dot(l.mbn));
-    f = l.sa + l.sb - n.dot(d);
-    g = l.man / l.sa + l.mbn / l.sb - d;
+  void evaluate(const Vec3 &n, Evaluation &e) const {
+    e.n = n;
+    e.man = sym_mul(ma, n);
+    e.mbn = sym_mul(mb, n);
+    e.sa = std::sqrt(dot3(n, e.man));
+    e.sb = std::sqrt(dot3(n, e.mbn));
+    e.f = e.sa + e.sb - dot3(n, d);
+    e.ia = 1.0 / e.sa;
+    e.ib = 1.0 / e.sb;
+    for (int k = 0; k < 3; ++k) {
+      e.p[k] = e.man[k] * e.ia;
+      e.q[k] = e.mbn[k] * e.ib;
+      e.g[k] = e.p[k] + e.q[k] - d[k];
+    }
   }
-  Matrix3d hessian(const Local &l) const {
-    return ma / l.sa - l.man * l.man.transpose() / (l.sa * l.sa * l.sa) + mb / l.sb -
-           l.mbn * l.mbn.transpose() / (l.sb * l.sb * l.sb);
+  // Hessian H = M_A / s_A - (M_A n)(M_A n)^T / s_A^3 + (same for B)
+  //           = (M_A - p p^T) / s_A + (M_B - q q^T) / s_B, packed symmetric. H n = 0 (f is
+  // positively homogeneous of degree 1).
+  void hessian(const Evaluation &e, double *h) const {
+    const Vec3 &p = e.p, &q = e.q;
+    h[0] = (ma[0] - p[0] * p[0]) * e.ia + (mb[0] - q[0] * q[0]) * e.ib;
+    h[1] = (ma[1] - p[1] * p[1]) * e.ia + (mb[1] - q[1] * q[1]) * e.ib;
+    h[2] = (ma[2] - p[2] * p[2]) * e.ia + (mb[2] - q[2] * q[2]) * e.ib;
+    h[3] = (ma[3] - p[0] * p[1]) * e.ia + (mb[3] - q[0] * q[1]) * e.ib;
+    h[4] = (ma[4] - p[0] * p[2]) * e.ia + (mb[4] - q[0] * q[2]) * e.ib;
+    h[5] = (ma[5] - p[1] * p[2]) * e.ia + (mb[5] - q[1] * q[2]) * e.ib;
   }
 };
 
 struct SearchResult {
-  Vector3d normal;
+  Evaluation at;       // the evaluation at normal
   double overlap = std::numeric_limits<double>::infinity();
+  Vec3 normal{0.0, 0.0, 0.0};
   bool converged = false;
   bool separated = false;
   int iterations = 0;
 };
 
-// Newton's method for min f(n) on the unit sphere, in the tangent plane at the current iterate:
-// F(u, v) = f(normalize(n + u e1 + v e2)) has gradient (e1.g, e2.g) and Hessian
-// E^T H E - f(n) I at u = v = 0 (f is positively homogeneous of degree 1).
-SearchResult newton_on_sphere(const OverlapFunction &fn, const Vector3d &start, double scale,
+// Newton's method for min f(n) on the unit sphere. In the tangent plane at the current iterate,
+// F(u) = f(normalize(n + u)) (u tangent) has the gradient g_t = g - (g.n) n and the Hessian
+// P (H - f I) P (P the projection onto the plane; f is positively homogeneous of degree 1). The
+// tangent-plane Newton step solves (H - f I) s = -g_t for a tangent s; it is computed in 3-D (no
+// tangent basis per iteration) as s = -A^-1 g_t with A = H - f I + (f + L) n n^T, which has n as
+// an eigenvector (eigenvalue L, the length scale, since H n = 0) and agrees with H - f I on the
+// plane: det A = L det2 and trace A = L + trace2 for the reduced 2x2 Hessian. The reduced
+// Hessian positive definite (det2 > 0, trace2 > 0): Newton step, else a gradient step.
+// One iteration after the evaluation e at the unit n (shared by the scalar search and the
+// lockstep batch, so that both do the same arithmetic): the tangential gradient g_t, and unless
+// converged (|g_t| <= tol) the step: the Newton step -A^-1 g_t when the reduced Hessian is
+// positive definite, else a gradient step, limited to 0.5 rad.
+struct StepResult {
+  Vec3 gt, step;
+  double gt2 = 0.0, step2 = 0.0;
+  bool converged = false, newton_step = false;
+};
+inline void iteration_step(const OverlapFunction &fn, const Evaluation &e, const Vec3 &n,
+                           double scale, double tol2, StepResult &s) {
+  const double gn = dot3(e.g, n);
+  s.gt = Vec3{e.g[0] - gn * n[0], e.g[1] - gn * n[1], e.g[2] - gn * n[2]};
+  s.gt2 = dot3(s.gt, s.gt);
+  s.converged = s.gt2 <= tol2;
+  if (s.converged) return;
+  const Vec3 &gt = s.gt;
+  double a[6];
+  fn.hessian(e, a);
+  const double c = e.f + scale;  // A = H - f I + (f + L) n n^T
+  a[0] += c * n[0] * n[0] - e.f;
+  a[1] += c * n[1] * n[1] - e.f;
+  a[2] += c * n[2] * n[2] - e.f;
+  a[3] += c * n[0] * n[1];
+  a[4] += c * n[0] * n[2];
+  a[5] += c * n[1] * n[2];
+  // adjugate (cofactors) of the symmetric A
+  const double c00 = a[1] * a[2] - a[5] * a[5], c11 = a[0] * a[2] - a[4] * a[4],
+               c22 = a[0] * a[1] - a[3] * a[3], c01 = a[4] * a[5] - a[3] * a[2],
+               c02 = a[3] * a[5] - a[4] * a[1], c12 = a[3] * a[4] - a[0] * a[5];
+  const double det = a[0] * c00 + a[3] * c01 + a[4] * c02;
+  s.newton_step = det > 0.0 && a[0] + a[1] + a[2] - scale > 0.0;
+  if (s.newton_step) {  // -A^-1 g_t
+    const double inv = -1.0 / det;
+    s.step = {inv * (c00 * gt[0] + c01 * gt[1] + c02 * gt[2]),
+              inv * (c01 * gt[0] + c11 * gt[1] + c12 * gt[2]),
+              inv * (c02 * gt[0] + c12 * gt[1] + c22 * gt[2])};
+  } else {  // gradient step, ~ one radian per unit of the scale
+    const double inv = -1.0 / scale;
+    s.step = {inv * gt[0], inv * gt[1], inv * gt[2]};
+  }
+  const double max_step = 0.5;  // radians
+  s.step2 = dot3(s.step, s.step);
+  if (s.step2 > max_step * max_step) {
+    const double shrink = max_step / std::sqrt(s.step2);
+    for (int k = 0; k < 3; ++k) s.step[k] *= shrink;
+    s.step2 = max_step * max_step;
+  }
+}
+// close to the minimum the decrease of f falls below its round-off before the gradient reaches
+// the tolerance: small Newton steps are taken without the line search (quadratic convergence of
+// the gradient)
+inline bool small_newton_step(const StepResult &s) { return s.newton_step && s.step2 < 1e-4; }
+
+// a warm start is the unit normal of the last step: normalise only what is not unit already
+inline Vec3 start_direction(const Vec3 &start) {
+  const double start2 = dot3(start, start);
+  return std::fabs(start2 - 1.0) < 1e-14 ? start : normalized(start);
+}
+
+// the evaluation at n, normalised first after a small Newton step (n + step)
+inline void evaluate_iterate(const OverlapFunction &fn, Vec3 &n, bool &unit, Evaluation &e) {
+  if (!unit) {
+    n = normalized(n);
+    unit = true;
+  }
+  fn.evaluate(n, e);
+}
+
+SearchResult newton_on_sphere(const OverlapFunction &fn, const Vec3 &start, double scale,
                               const DetectionSettings &settings) {
   SearchResult r;
-  Vector3d n = start.normalized();
-  double f = 0.0;
-  Vector3d g;
+  Vec3 n = start_direction(start);
   const double tol = settings.gradient_tolerance * scale;
-  bool have_value = false;
+  const double tol2 = tol * tol;
+  Evaluation &e = r.at;
+  bool evaluated = false;
+  bool unit = true;  // n normalised (else: the unnormalised sum of the last small Newton step)
+  StepResult st;
   for (int it = 0; it < settings.max_iterations; ++it) {
-    OverlapFunction::Local local;
-    fn.gradient(n, f, g, local);
-    have_value = true;
+    evaluate_iterate(fn, n, unit, e);
+    evaluated = true;
     r.iterations = it + 1;
-    if (f < 0.0) {  // a separating direction: no contact
+    if (e.f < 0.0) {  // a separating direction: no contact
       r.separated = true;
       r.normal = n;
-      r.overlap = f;
+      r.overlap = e.f;
       return r;
     }
-    Vector3d e1, e2;
-    tangent_basis(n, e1, e2);
-    const Vector2d gt(e1.dot(g), e2.dot(g));
-    if (gt.norm() <= tol) {
+    iteration_step(fn, e, n, scale, tol2, st);
+    if (st.converged) {
       r.converged = true;
       break;
     }
-    const Matrix3d h = fn.hessian(local);
-    Matrix2d hr;
-    hr << e1.dot(h * e1) - f, e1.dot(h * e2), e2.dot(h * e1), e2.dot(h * e2) - f;
-    Vector2d step;
-    const double det = hr.determinant();
-    const bool newton_step = det > 0.0 && hr.trace() > 0.0;
-    if (newton_step) {
-      step = -hr.inverse() * gt;
-    } else {
-      step = -gt / scale;  // gradient step, ~ one radian per unit of the scale
-    }
-    const double max_step = 0.5;  // radians
-    if (step.norm() > max_step) step *= max_step / step.norm();
-    // close to the minimum the decrease of f falls below its round-off before the gradient
-    // reaches the tolerance: take small Newton steps without the line search (quadratic
-    // convergence of the gradient)
-    if (newton_step && step.norm() < 1e-2) {
-      n = (n + step[0] * e1 + step[1] * e2).normalized();
-      have_value = false;
+    const Vec3 &step = st.step;
+    if (small_newton_step(st)) {
+      n = Vec3{n[0] + step[0], n[1] + step[1], n[2] + step[2]};  // normalised before evaluating
+      unit = false;
+      evaluated = false;
       continue;
     }
     // backtracking (Armijo) line search
-    const double slope = gt.dot(step);
+    const double slope = dot3(st.gt, step);
     bool accepted = false;
     for (double t = 1.0; t > 1e-12; t *= 0.5) {
-      const Vector3d trial = (n + t * (step[0] * e1 + step[1] * e2)).normalized();
+      const Vec3 trial = normalized(Vec3{n[0] + t * step[0], n[1] + t * step[1], n[2] + t * step[2]});
       const double ftrial = fn.value(trial);
-      if (ftrial <= f + 1e-4 * t * slope) {
+      if (ftrial <= e.f + 1e-4 * t * slope) {
         n = trial;
         accepted = true;
         break;
       }
     }
-    have_value = false;
+    evaluated = false;
     if (!accepted) {
       // no decrease representable in floating point: converged if the gradient is tiny
-      r.converged = gt.norm() <= 1e-8 * scale;
-      have_value = true;
+      r.converged = st.gt2 <= 1e-16 * scale * scale;  // |g_t| <= 1e-8 L
+      evaluated = true;  // e is still the evaluation at n
       break;
     }
   }
+  if (!evaluated) evaluate_iterate(fn, n, unit, e);  // iteration limit reached after a step
   r.normal = n;
-  r.overlap = have_value ? f : fn.value(n);
+  r.overlap = e.f;
   if (r.overlap < 0.0) r.separated = true;
   return r;
 }
 
-// The contact radius R* = 1/sqrt(det(K_A + K_B)) from the curvature tensors at the support points
-// of direction n (A) and -n (B); a null b means a plane (zero curvature).
-double contact_radius(const Body &a, const Body *b, const Vector3d &n) {
-  Vector3d e1, e2;
-  tangent_basis(n, e1, e2);
-  auto curvature = [&](const Body &body, Matrix2d &k) {
-    const double s = std::sqrt(n.dot(body.shape * n));
-    k << e1.dot(body.inverse * e1), e1.dot(body.inverse * e2), e2.dot(body.inverse * e1),
-        e2.dot(body.inverse * e2);
-    k *= s;
-  };
-  Matrix2d k, kb;
-  curvature(a, k);
-  if (b) {
-    curvature(*b, kb);
-    k += kb;
+// The geometry of a touching pair from the search's last evaluation e, at the minimiser: support
+// points x_A(n) = c_A + M_A n / s_A, x_B(-n) = c_B - M_B n / s_B, and R* from the curvatures there.
+inline void touching_geometry(const PreparedEllipsoid &pa, const PreparedEllipsoid &pb,
+                              const Evaluation &e, int iterations, ContactGeometry &out);
+
+// R* from the curvature tensors: K = s E^T Q E at the support point of direction n (s =
+// sqrt(n^T M n), E = (e1, e2) a basis of the tangent plane), so K_A + K_B = E^T W E with
+// W = s_A Q_A + s_B Q_B, and R* = 1/sqrt(det(K_A + K_B)) (Johnson, Sec. 4.1). The determinant of
+// a symmetric W restricted to the plane normal to the unit n is the cofactor n^T adj(W) n
+// (adj(R^T W R) = R^T adj(W) R in the basis (e1, e2, n)): no tangent basis is needed.
+inline double contact_radius(const double *w, const Vec3 &n) {
+  const double c00 = w[1] * w[2] - w[5] * w[5], c11 = w[0] * w[2] - w[4] * w[4],
+               c22 = w[0] * w[1] - w[3] * w[3], c01 = w[4] * w[5] - w[3] * w[2],
+               c02 = w[3] * w[5] - w[4] * w[1], c12 = w[3] * w[4] - w[0] * w[5];
+  const double det = c00 * n[0] * n[0] + c11 * n[1] * n[1] + c22 * n[2] * n[2] +
+                     2.0 * (c01 * n[0] * n[1] + c02 * n[0] * n[2] + c12 * n[1] * n[2]);
+  return 1.0 / std::sqrt(det);
+}
+
+inline void touching_geometry(const PreparedEllipsoid &pa, const PreparedEllipsoid &pb,
+                              const Evaluation &e, int iterations, ContactGeometry &out) {
+  out.touching = true;
+  out.overlap = e.f;
+  out.normal = e.n;
+  out.separation = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    out.surface_a[k] = pa.centre[k] + e.p[k];
+    out.surface_b[k] = pb.centre[k] - e.q[k];
+    out.point[k] = 0.5 * (out.surface_a[k] + out.surface_b[k]);
   }
-  return 1.0 / std::sqrt(k.determinant());
+  double w[6];
+  for (int k = 0; k < 6; ++k) w[k] = e.sa * pa.inverse[k] + e.sb * pb.inverse[k];
+  out.contact_radius = contact_radius(w, e.n);
+  out.iterations = iterations;
 }
 
 }  // namespace
@@ -196,21 +293,23 @@ PreparedEllipsoid prepare(const EllipsoidPose &p) {
   out.centre = p.centre;
   out.sphere = semi_axes_equal(p.semi);
   out.bound = std::max(p.semi[0], std::max(p.semi[1], p.semi[2]));
+  out.inner = std::min(p.semi[0], std::min(p.semi[1], p.semi[2]));
   if (out.sphere) {  // orientation-free: M = a^2 I, Q = I / a^2 (R is not needed)
     const double a2 = p.semi[0] * p.semi[0];
-    for (int k = 0; k < 9; ++k) out.rot[k] = out.shape[k] = out.inverse[k] = 0.0;
     for (int k = 0; k < 3; ++k) {
-      out.rot[4 * k] = 1.0;
-      out.shape[4 * k] = a2;
-      out.inverse[4 * k] = 1.0 / a2;
+      out.shape[k] = a2;
+      out.inverse[k] = 1.0 / a2;
+      out.shape[3 + k] = out.inverse[3 + k] = 0.0;
     }
     return out;
   }
-  const Matrix3d rot = rotation_matrix(p.quat);
-  const Vector3d a2(p.semi[0] * p.semi[0], p.semi[1] * p.semi[1], p.semi[2] * p.semi[2]);
-  to_row_major(rot, out.rot);
-  to_row_major(rot * a2.asDiagonal() * rot.transpose(), out.shape);
-  to_row_major(rot * a2.cwiseInverse().asDiagonal() * rot.transpose(), out.inverse);
+  out.quat = p.quat;
+  double rot[9];
+  rotation_matrix(p.quat, rot);
+  const double a2[3] = {p.semi[0] * p.semi[0], p.semi[1] * p.semi[1], p.semi[2] * p.semi[2]};
+  const double inv_a2[3] = {1.0 / a2[0], 1.0 / a2[1], 1.0 / a2[2]};
+  rotate_diagonal(rot, a2, out.shape);
+  rotate_diagonal(rot, inv_a2, out.inverse);
   return out;
 }
 
@@ -226,43 +325,45 @@ ContactGeometry EllipsoidContactDetector::detect(const EllipsoidPose &pa, const 
 ContactGeometry EllipsoidContactDetector::detect(const PreparedEllipsoid &pa,
                                                  const PreparedEllipsoid &pb,
                                                  const Vec3 *warm_normal) {
-  const Vector3d d = to_eigen(pb.centre) - to_eigen(pa.centre);
-  const double dist = d.norm();
+  ContactGeometry out;
+  detect_into(pa, pb, warm_normal, out);
+  return out;
+}
+
+void EllipsoidContactDetector::detect_into(const PreparedEllipsoid &pa, const PreparedEllipsoid &pb,
+                                           const Vec3 *warm_normal, ContactGeometry &out) {
+  out.touching = false;
+  out.overlap = 0.0;
+  out.normal = Vec3{0.0, 0.0, 0.0};
+  out.separation = 0.0;
+  const Vec3 d{pb.centre[0] - pa.centre[0], pb.centre[1] - pa.centre[1],
+               pb.centre[2] - pa.centre[2]};
+  const double dist = std::sqrt(dot3(d, d));
   const double ra = pa.bound, rb = pb.bound;
-  if (dist >= ra + rb) return ContactGeometry();
+  if (dist >= ra + rb) return;
   ++counters_.calls;
 
-  const Vector3d centre_line = dist > 0.0 ? Vector3d(d / dist) : Vector3d(0, 0, 1);
-  if (pa.sphere && pb.sphere) {
-    // two spheres: closed form, R* = R1 R2 / (R1 + R2)
-    const double delta = ra + rb - dist;
-    if (delta <= 0.0) return ContactGeometry();
-    const Vector3d sa = to_eigen(pa.centre) + ra * centre_line;
-    const Vector3d sb = to_eigen(pb.centre) - rb * centre_line;
-    // fields in declaration order: touching, overlap, normal, point, surface_a, surface_b, R*, iterations
-    return ContactGeometry{true,         delta,        to_array(centre_line), to_array(0.5 * (sa + sb)),
-                           to_array(sa), to_array(sb), ra * rb / (ra + rb),   0};
+  if (pa.sphere && pb.sphere && settings_.sphere_closed_form) {
+    sphere_contact(pa.centre, ra, pb.centre, rb, out);  // closed form, R* = R1 R2 / (R1 + R2)
+    return;
   }
 
-  ContactGeometry out;
-  const Body a(pa), b(pb);
-  const OverlapFunction fn{a.shape, b.shape, d};
+  const OverlapFunction fn{pa.shape, pb.shape, d};
   const double scale = std::max(ra, rb);
+  // the centre line: the start without a warm one, and a multi-start candidate
+  auto centre_line = [&]() {
+    return dist > 0.0 ? Vec3{d[0] / dist, d[1] / dist, d[2] / dist} : Vec3{0.0, 0.0, 1.0};
+  };
 
-  bool warm = false;
-  Vector3d start = centre_line;
-  if (warm_normal) {
-    const Vector3d w = to_eigen(*warm_normal);
-    if (w.squaredNorm() > 0.25) {
-      start = w;
-      warm = true;
-    }
-  }
+  const bool warm = warm_normal && dot3(*warm_normal, *warm_normal) > 0.25;
+  const Vec3 start = warm ? *warm_normal : centre_line();
   ++counters_.newton_runs;
   SearchResult best = newton_on_sphere(fn, start, scale, settings_);
+  counters_.iterations += best.iterations;
   if (best.separated) {
-    out.normal = to_array(best.normal);
-    return out;
+    out.normal = best.normal;
+    out.separation = -best.overlap;
+    return;
   }
 
   if (!warm || !best.converged) {
@@ -270,25 +371,31 @@ ContactGeometry EllipsoidContactDetector::detect(const PreparedEllipsoid &pa,
     if (!warm) ++counters_.multistarts;
     // candidate starts: the body axes of both bodies (towards the partner) and the surface normals
     // where the centre line leaves A and enters B
-    Vector3d candidates[9];
+    Vec3 candidates[9];
     int nc = 0;
+    double rot_a[9], rot_b[9];  // body axes: the columns of R
+    rotation_matrix(pa.quat, rot_a);
+    rotation_matrix(pb.quat, rot_b);
     for (int k = 0; k < 3; ++k) {
-      for (const Body *body : {&a, &b}) {
-        Vector3d axis = body->rot.col(k);
-        candidates[nc++] = axis.dot(d) >= 0.0 ? axis : Vector3d(-axis);
+      for (const double *rot : {rot_a, rot_b}) {
+        const Vec3 axis{rot[k], rot[3 + k], rot[6 + k]};
+        candidates[nc++] = dot3(axis, d) >= 0.0 ? axis : Vec3{-axis[0], -axis[1], -axis[2]};
       }
     }
-    candidates[nc++] = (a.inverse * centre_line).normalized();
-    candidates[nc++] = (b.inverse * centre_line).normalized();
-    candidates[nc++] = centre_line;
+    const Vec3 line = centre_line();
+    candidates[nc++] = normalized(sym_mul(pa.inverse, line));
+    candidates[nc++] = normalized(sym_mul(pb.inverse, line));
+    candidates[nc++] = line;
     if (!best.converged) best.overlap = std::numeric_limits<double>::infinity();
     SearchResult best_any = best;
     for (int c = 0; c < nc; ++c) {
       ++counters_.newton_runs;
       const SearchResult r = newton_on_sphere(fn, candidates[c], scale, settings_);
+      counters_.iterations += r.iterations;
       if (r.separated) {
-        out.normal = to_array(r.normal);
-        return out;
+        out.normal = r.normal;
+        out.separation = -r.overlap;
+        return;
       }
       if (r.converged && (!best.converged || r.overlap < best.overlap)) best = r;
       if (!std::isfinite(best_any.overlap) || r.overlap < best_any.overlap) best_any = r;
@@ -299,56 +406,47 @@ ContactGeometry EllipsoidContactDetector::detect(const PreparedEllipsoid &pa,
     }
   }
 
-  const Vector3d n = best.normal;
-  const double delta = best.overlap;
-  if (!(delta > 0.0)) return out;
-  const Vector3d man = a.shape * n, mbn = b.shape * n;
-  const Vector3d sa = a.centre + man / std::sqrt(n.dot(man));
-  const Vector3d sb = b.centre - mbn / std::sqrt(n.dot(mbn));
-  out.touching = true;
-  out.overlap = delta;
-  out.normal = to_array(n);
-  out.surface_a = to_array(sa);
-  out.surface_b = to_array(sb);
-  out.point = to_array(0.5 * (sa + sb));
-  out.contact_radius = contact_radius(a, &b, n);
-  out.iterations = best.iterations;
-  return out;
+  if (!(best.overlap > 0.0)) return;
+  touching_geometry(pa, pb, best.at, best.iterations, out);
 }
 
 ContactGeometry EllipsoidContactDetector::detect_plane(const EllipsoidPose &pa,
                                                        const Vec3 &plane_point,
                                                        const Vec3 &wall_normal) {
   ContactGeometry out;
-  const Vector3d m = to_eigen(wall_normal);
-  const Vector3d c = to_eigen(pa.centre);
-  const double height = (c - to_eigen(plane_point)).dot(m);  // centre above the plane
+  const Vec3 &m = wall_normal;
+  const Vec3 &c = pa.centre;
+  const Vec3 rel{c[0] - plane_point[0], c[1] - plane_point[1], c[2] - plane_point[2]};
+  const double height = dot3(rel, m);  // centre above the plane
   const double rbound = bounding_radius(pa);
   if (height >= rbound) return out;
   ++counters_.calls;
-  Vector3d sa;
+  Vec3 sa;
   double reach, rstar;
   if (semi_axes_equal(pa.semi)) {
     reach = rbound;
-    sa = c - rbound * m;
+    for (int k = 0; k < 3; ++k) sa[k] = c[k] - rbound * m[k];
     rstar = rbound;  // sphere on a plane: R* = R
   } else {
     const PreparedEllipsoid prepared = prepare(pa);
-    const Body a(prepared);
-    const Vector3d mm = a.shape * m;
-    reach = std::sqrt(m.dot(mm));  // support distance of the ellipsoid along -m
-    sa = c - mm / reach;
-    rstar = contact_radius(a, nullptr, -m);
+    const Vec3 mm = sym_mul(prepared.shape, m);
+    reach = std::sqrt(dot3(m, mm));  // support distance of the ellipsoid along -m
+    for (int k = 0; k < 3; ++k) sa[k] = c[k] - mm[k] / reach;
+    // R* = 1/sqrt(det K) at the support point of direction -m (the plane has no curvature)
+    double w[6];
+    for (int k = 0; k < 6; ++k) w[k] = reach * prepared.inverse[k];
+    rstar = contact_radius(w, m);
   }
   const double delta = reach - height;
   if (delta <= 0.0) return out;
-  const Vector3d sb = sa + delta * m;  // projection onto the plane
   out.touching = true;
   out.overlap = delta;
-  out.normal = to_array(-m);
-  out.surface_a = to_array(sa);
-  out.surface_b = to_array(sb);
-  out.point = to_array(0.5 * (sa + sb));
+  out.normal = Vec3{-m[0], -m[1], -m[2]};
+  for (int k = 0; k < 3; ++k) {
+    out.surface_a[k] = sa[k];
+    out.surface_b[k] = sa[k] + delta * m[k];  // projection onto the plane
+    out.point[k] = 0.5 * (out.surface_a[k] + out.surface_b[k]);
+  }
   out.contact_radius = rstar;
   return out;
 }
