@@ -9,6 +9,8 @@ kept. Printed: steps/s of every variant and the ratios that count:
 
   * our style on spheres vs LAMMPS gran/hertz/history (and pair granular hertz/material + mindlin,
     the model ours reproduces) on the same spheres (atom_style sphere) - target <= 1.3x the time;
+    ours both as atom_style ellipsoid + nve/asphere and in its sphere-only mode (atom_style sphere +
+    nve/sphere, the same integrator as LAMMPS' styles);
   * our style on spheroids AR 0.5 and 2 vs on spheres - target <= 3x the time;
   * the fraction of the loop time spent in contact detection (separate runs with pair_style ...
     profile yes; the timers themselves add to the loop time, so the fraction is approximate).
@@ -50,6 +52,9 @@ fix w all fluidbed/wall/ellipsoid E 1e7 nu 0.3 mu_s 0.1 c_n 0.3 c_t 0.3 mu_r 0 z
 fix i all nve/asphere
 compute cp all pair fluidbed/hertz/ellipsoid""",
             thermo="c_cp[1] c_cp[5] c_cp[6]")
+# the sphere-only mode of the same styles: atom_style sphere, fix nve/sphere (as LAMMPS' own styles)
+OURS_SPHERE = dict(OURS, style_lines="atom_style sphere",
+                   model_lines=OURS["model_lines"].replace("nve/asphere", "nve/sphere"))
 # the same with timers around detection and force model (the timers add overhead: separate runs)
 OURS_PROFILED = dict(OURS, model_lines=OURS["model_lines"].replace("profile no", "profile yes"))
 # gran/hertz/history: kn = 4/3 E* (same elastic Hertz force), kt = 2/7 kn, damping for timing only
@@ -161,6 +166,7 @@ def main():
     sphere_data(spheres, sphere_file)
     best("ours AR 1", OURS, spheres)
     best("ours AR 1 profiled", OURS_PROFILED, spheres)
+    best("ours AR 1 sphere style", OURS_SPHERE, sphere_file)
     best("gran/hertz/history", GRAN_HERTZ, sphere_file)
     best("granular (mindlin)", GRANULAR, sphere_file)
     best("ours AR 0.5", OURS, os.path.join(a.beds, "packed.AR0.5.data"))
@@ -175,6 +181,10 @@ def main():
     print("pair section only, ours spheres / granular mindlin   : %.2f" % (pair["ours AR 1"] / pair["granular (mindlin)"]))
     print("time per step, ours spheres / gran/hertz/history : %.2f  (target <= 1.3)" % (t["ours AR 1"] / t["gran/hertz/history"]))
     print("time per step, ours spheres / granular mindlin   : %.2f" % (t["ours AR 1"] / t["granular (mindlin)"]))
+    print("time per step, ours spheres (atom_style sphere, nve/sphere) / gran/hertz/history : %.2f  (target <= 1.3)"
+          % (t["ours AR 1 sphere style"] / t["gran/hertz/history"]))
+    print("pair section only, ours spheres (atom_style sphere) / gran/hertz/history       : %.2f"
+          % (pair["ours AR 1 sphere style"] / pair["gran/hertz/history"]))
     print("time per step, ours AR 0.5 / ours spheres        : %.2f  (target <= 3)" % (t["ours AR 0.5"] / t["ours AR 1"]))
     print("time per step, ours AR 2   / ours spheres        : %.2f  (target <= 3)" % (t["ours AR 2"] / t["ours AR 1"]))
     print("(work files in %s)" % work)

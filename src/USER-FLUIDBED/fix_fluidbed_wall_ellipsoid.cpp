@@ -35,7 +35,7 @@ static const char *const STYLE = "fix fluidbed/wall/ellipsoid";
 ------------------------------------------------------------------------- */
 
 FixFluidbedWallEllipsoid::FixFluidbedWallEllipsoid(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), avec(nullptr), nvalues(0), history(nullptr), force_reduced(0),
+    Fix(lmp, narg, arg), avec(nullptr), sphere_style(false), nvalues(0), history(nullptr), force_reduced(0),
     max_bound(0.0), bound_build(-1)
 {
   ct::ModelOptions options;
@@ -124,9 +124,10 @@ int FixFluidbedWallEllipsoid::setmask()
 void FixFluidbedWallEllipsoid::init()
 {
   avec = dynamic_cast<AtomVecEllipsoid *>(atom->style_match("ellipsoid"));
-  if (!avec || !atom->ellipsoid_flag)
-    error->all(FLERR, "{} requires atom_style ellipsoid (spheres are ellipsoids with equal shape values)",
-               STYLE);
+  // atom_style ellipsoid (spheres: equal shape values), or atom_style sphere for beds of spheres only
+  sphere_style = !(avec && atom->ellipsoid_flag);
+  if (sphere_style && !(atom->radius_flag && atom->omega_flag && atom->rmass_flag && atom->torque_flag))
+    error->all(FLERR, "{} requires atom_style ellipsoid or sphere", STYLE);
   constants = ct::model_constants(coeff);
 }
 
@@ -145,6 +146,10 @@ void FixFluidbedWallEllipsoid::update_max_bound()
   double bound = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    if (sphere_style) {
+      bound = MAX(bound, atom->radius[i]);
+      continue;
+    }
     if (ellipsoid[i] < 0) error->one(FLERR, "{}: atom {} has no ellipsoid shape", STYLE, atom->tag[i]);
     const double *s = avec->bonus[ellipsoid[i]].shape;
     bound = MAX(bound, MAX(s[0], MAX(s[1], s[2])));
@@ -186,12 +191,21 @@ void FixFluidbedWallEllipsoid::post_force(int /*vflag*/)
       }
     }
     if (!near) continue;
-    if (ellipsoid[i] < 0) error->one(FLERR, "{}: atom {} has no ellipsoid shape", STYLE, atom->tag[i]);
-    const AtomVecEllipsoid::Bonus &b = avec->bonus[ellipsoid[i]];
-    const double bound = MAX(b.shape[0], MAX(b.shape[1], b.shape[2]));
-    const ct::EllipsoidPose pose = fluidbed_atoms::pose(b, x[i]);
+    const AtomVecEllipsoid::Bonus *b = nullptr;
+    ct::EllipsoidPose pose;
     bool omega_known = false;
     double omega[3] = {0.0, 0.0, 0.0};
+    if (sphere_style) {
+      const double r = atom->radius[i];
+      pose = ct::EllipsoidPose{{x[i][0], x[i][1], x[i][2]}, {r, r, r}, {1.0, 0.0, 0.0, 0.0}};
+      for (int k = 0; k < 3; k++) omega[k] = atom->omega[i][k];
+      omega_known = true;
+    } else {
+      if (ellipsoid[i] < 0) error->one(FLERR, "{}: atom {} has no ellipsoid shape", STYLE, atom->tag[i]);
+      b = &avec->bonus[ellipsoid[i]];
+      pose = fluidbed_atoms::pose(*b, x[i]);
+    }
+    const double bound = MAX(pose.semi[0], MAX(pose.semi[1], pose.semi[2]));
     for (int w = 0; w < nwalls; w++) {
       double *h = &history[i][ct::kTangentialHistorySize * w];
       if (walls[w].inward * (x[i][walls[w].axis] - walls[w].coord) >= bound) {  // bounding sphere clear
@@ -207,7 +221,7 @@ void FixFluidbedWallEllipsoid::post_force(int /*vflag*/)
         continue;
       }
       if (!omega_known) {
-        fluidbed_atoms::angular_velocity(b, rmass[i], angmom[i], omega);
+        fluidbed_atoms::angular_velocity(*b, rmass[i], angmom[i], omega);
         omega_known = true;
       }
       ct::ContactKinematics kin;

@@ -55,6 +55,7 @@ class FixFluidbedWallEllipsoid : public Fix {
   fluidbed::contact::HertzMindlinModel model;
   fluidbed::contact::EllipsoidContactDetector detector;
   class AtomVecEllipsoid *avec;
+  bool sphere_style;  // atom_style sphere (radius, omega) instead of ellipsoid
 
   int nvalues;          // history values per atom: 3 per wall
   double **history;     // per-atom tangential displacement with each wall

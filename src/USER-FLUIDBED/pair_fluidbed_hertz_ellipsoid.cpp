@@ -43,7 +43,7 @@ static const char *const STYLE = "pair fluidbed/hertz/ellipsoid";
 PairFluidbedHertzEllipsoid::PairFluidbedHertzEllipsoid(LAMMPS *lmp) :
     Pair(lmp), profile(false), omega(nullptr), bounding(nullptr), prepared_index(nullptr), nmax_omega(0),
     x_reference(nullptr), q_reference(nullptr), motion(nullptr), reference_build(-1), reference_nall(-1),
-    skip_valid(false), fix_history(nullptr), avec(nullptr)
+    skip_valid(false), fix_history(nullptr), avec(nullptr), sphere_style(false)
 {
   single_enable = 0;
   no_virial_fdotr_compute = 1;
@@ -180,11 +180,16 @@ void PairFluidbedHertzEllipsoid::coeff(int narg, char **arg)
 void PairFluidbedHertzEllipsoid::init_style()
 {
   avec = dynamic_cast<AtomVecEllipsoid *>(atom->style_match("ellipsoid"));
-  if (!avec || !atom->ellipsoid_flag)
-    error->all(FLERR, "{} requires atom_style ellipsoid (spheres are ellipsoids with equal shape values)",
-               STYLE);
-  if (!atom->rmass_flag || !atom->angmom_flag || !atom->torque_flag)
+  // atom_style ellipsoid (spheres: equal shape values), or atom_style sphere for beds of spheres only
+  // (radius and omega; integrated by fix nve/sphere)
+  sphere_style = !(avec && atom->ellipsoid_flag);
+  if (sphere_style) {
+    if (!atom->radius_flag || !atom->omega_flag || !atom->rmass_flag || !atom->torque_flag)
+      error->all(FLERR, "{} requires atom_style ellipsoid (spheres are ellipsoids with equal shape values) "
+                 "or atom_style sphere", STYLE);
+  } else if (!atom->rmass_flag || !atom->angmom_flag || !atom->torque_flag) {
     error->all(FLERR, "{} requires per-atom rmass, angmom and torque (atom_style ellipsoid)", STYLE);
+  }
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "{} requires ghost atoms to store velocity: use comm_modify vel yes", STYLE);
 
@@ -209,6 +214,10 @@ void PairFluidbedHertzEllipsoid::init_style()
   int *type = atom->type;
   int bad = 0;
   for (int i = 0; i < atom->nlocal; i++) {
+    if (sphere_style) {
+      local[type[i]] = MAX(local[type[i]], atom->radius[i]);
+      continue;
+    }
     if (ellipsoid[i] < 0) {
       bad = 1;
       continue;
@@ -270,6 +279,16 @@ void PairFluidbedHertzEllipsoid::update_per_atom_kinematics()
   // spheres need only their radius (closed forms); the matrices of the others once per step
   prepared.clear();
   int *ellipsoid = atom->ellipsoid;
+  if (sphere_style) {
+    double *radius = atom->radius, **om = atom->omega;
+    for (int i = 0; i < nall; i++) {
+      prepared_index[i] = -1;
+      bounding[i] = radius[i];
+      motion[i] = 0.0;
+      for (int k = 0; k < 3; k++) omega[i][k] = om[i][k];
+    }
+    return;
+  }
   for (int i = 0; i < nall; i++) {
     prepared_index[i] = -1;
     if (ellipsoid[i] < 0) {
@@ -356,7 +375,8 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
-    if (ellipsoid[i] < 0) error->one(FLERR, "{}: atom {} has no ellipsoid shape", STYLE, atom->tag[i]);
+    if (!sphere_style && ellipsoid[i] < 0)
+      error->one(FLERR, "{}: atom {} has no ellipsoid shape", STYLE, atom->tag[i]);
     const ct::ModelConstants *constants_i = &constants[itype * ntypes1];
     const bool sphere_i = prepared_index[i] < 0;
     const double bound_i = bounding[i];
@@ -382,7 +402,7 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
         }
         continue;
       }
-      if (ellipsoid[j] < 0)
+      if (!sphere_style && ellipsoid[j] < 0)
         error->one(FLERR, "{}: atom {} has no ellipsoid shape", STYLE, atom->tag[j]);
       // pairs across ranks are computed twice with newton off: count each half
       const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;

@@ -68,6 +68,7 @@ class PairFluidbedHertzEllipsoid : public Pair {
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
   class AtomVecEllipsoid *avec;
+  bool sphere_style;  // atom_style sphere (radius, omega): every atom a sphere
 
   void allocate();
   fluidbed::contact::InteractionCoefficients &coeff_of(int i, int j);

@@ -19,12 +19,14 @@ set group all shape 1e-3 1e-3 2e-3
 set group all density 1000
 fix nve all nve/asphere
 """
-SPHERES = """units si
-atom_style sphere
+# point particles: neither an ellipsoid shape nor a radius (atom_style sphere is accepted: beds of spheres)
+ATOMIC = """units si
+atom_style atomic
 comm_modify vel yes
 region box block 0 1e-2 0 1e-2 0 1e-2
 create_box 1 box
 create_atoms 1 single 5e-3 5e-3 5e-3
+mass 1 1e-6
 """
 GOOD = "E 1e7 nu 0.3 mu_s 0.3 c_n 0.1 c_t 0.1 mu_r 0"
 PAIR = "pair_style fluidbed/hertz/ellipsoid\n"
@@ -49,7 +51,7 @@ CASES = [
      "damping_prefactor must be 8"),
     ("pair_unknown_option", ELLIPSOIDS + "pair_style fluidbed/hertz/ellipsoid bogus 1\n",
      "unknown keyword 'bogus'"),
-    ("pair_wrong_atom_style", SPHERES + PAIR + "pair_coeff * * " + GOOD + "\nrun 0\n",
+    ("pair_wrong_atom_style", ATOMIC + PAIR + "pair_coeff * * " + GOOD + "\nrun 0\n",
      "requires atom_style ellipsoid"),
     ("pair_no_ghost_velocity", ELLIPSOIDS.replace("comm_modify vel yes\n", "") + PAIR + "pair_coeff * * " + GOOD + "\nrun 0\n",
      "comm_modify vel yes"),
@@ -62,7 +64,7 @@ CASES = [
     ("wall_unknown_keyword", ELLIPSOIDS + WALL + GOOD + " zplane 0 NULL wiggle 1\n", "unknown keyword 'wiggle'"),
     ("wall_bad_tangential", ELLIPSOIDS + WALL + GOOD + " zplane 0 NULL tangential hooke\n",
      "tangential must be langston or mindlin"),
-    ("wall_wrong_atom_style", SPHERES + WALL + GOOD + " zplane 0 NULL\nrun 0\n", "requires atom_style ellipsoid"),
+    ("wall_wrong_atom_style", ATOMIC + WALL + GOOD + " zplane 0 NULL\nrun 0\n", "requires atom_style ellipsoid or sphere"),
 ]
 
 args = deck_args(__doc__)

@@ -34,38 +34,40 @@ gstar = E / (4.0 * (2.0 - nu) * (1.0 + nu))
 steps = 1500
 common = {"E": E, "nu": nu, "mu": mu, "steps": steps}
 runs = {}
-for style, atomstyle in (("ours", "ellipsoid"), ("lammps", "sphere")):
+for style, atomstyle in (("ours", "ellipsoid"), ("ours_sphere", "sphere"), ("lammps", "sphere")):
     v = dict(common, style=style, atomstyle=atomstyle,
              setup_file=os.path.join(here, "setup_%s.in" % style))
-    if style == "ours":
+    if style.startswith("ours"):
         v.update(cn=repr(cn), ct=xt)
     else:
         v.update(e=e_rest, xt=xt, Ewall=repr(E / (1.0 + nu)), ktwall=repr(8.0 * gstar))
     runs[style] = run_lmp(args, deck, "in.%s" % style, variables=v)
 
-ours = read_dump(os.path.join(args.workdir, "dump.ours"))[-1]["atoms"]
 ref = read_dump(os.path.join(args.workdir, "dump.lammps"))[-1]["atoms"]
-checks.true(len(ours) == len(ref) == 120, "both runs keep the 120 atoms (%d, %d)" % (len(ours), len(ref)))
-
-thermo = read_thermo(runs["ours"].log)[-1]
-contacts = thermo["c_contacts[1]"]
-checks.true(min(contacts[1:]) >= 8 and sum(contacts) > 200, "many particle contacts during the run (%s)" % contacts)
-checks.true(max(thermo["c_contacts[4]"]) == 0, "no detection failures")
-checks.true(max(abs(x) for x in thermo["f_w[3]"]) > 0, "the floor carries load")
-
 # scale of each quantity over the bed, for a relative round-off tolerance
 def scale(col_group):
     return max(max(abs(a[c]) for c in col_group) for a in ref.values())
 
+
 groups = {"position": ("x", "y", "z"), "velocity": ("vx", "vy", "vz"),
           "force": ("fx", "fy", "fz"), "torque": ("tqx", "tqy", "tqz")}
-for what, cols in groups.items():
-    s = scale(cols)
-    checks.true(s > 0, "%s is not trivially zero" % what)
-    worst = 0.0
-    for aid, a in ref.items():
-        for c in cols:
-            worst = max(worst, abs(ours[aid][c] - a[c]) / s)
-    checks.true(worst < 1e-8, "%s: largest difference %.3g of the bed's scale (want < 1e-8)" % (what, worst))
-    print("%-8s max |ours - lammps| / scale = %.3g" % (what, worst))
+# ours: atom_style ellipsoid with spherical shapes + nve/asphere; ours_sphere: atom_style sphere +
+# nve/sphere (the sphere-only mode of the same styles)
+for style in ("ours", "ours_sphere"):
+    ours = read_dump(os.path.join(args.workdir, "dump.%s" % style))[-1]["atoms"]
+    checks.true(len(ours) == len(ref) == 120, "%s: both runs keep the 120 atoms (%d, %d)" % (style, len(ours), len(ref)))
+    thermo = read_thermo(runs[style].log)[-1]
+    contacts = thermo["c_contacts[1]"]
+    checks.true(min(contacts[1:]) >= 8 and sum(contacts) > 200, "%s: many particle contacts during the run (%s)" % (style, contacts))
+    checks.true(max(thermo["c_contacts[4]"]) == 0, "%s: no detection failures" % style)
+    checks.true(max(abs(x) for x in thermo["f_w[3]"]) > 0, "%s: the floor carries load" % style)
+    for what, cols in groups.items():
+        s = scale(cols)
+        checks.true(s > 0, "%s is not trivially zero" % what)
+        worst = 0.0
+        for aid, a in ref.items():
+            for c in cols:
+                worst = max(worst, abs(ours[aid][c] - a[c]) / s)
+        checks.true(worst < 1e-8, "%s %s: largest difference %.3g of the bed's scale (want < 1e-8)" % (style, what, worst))
+        print("%-12s %-8s max |ours - lammps| / scale = %.3g" % (style, what, worst))
 sys.exit(checks.report())
