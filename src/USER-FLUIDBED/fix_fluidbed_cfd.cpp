@@ -455,10 +455,8 @@ void FixFluidbedCFD::load_state_global(const double *state, bool have_old_flux)
 
 /* ---------------------------------------------------------------------- */
 
-void FixFluidbedCFD::map_atom(int i, const double *x, std::vector<fl::CellWeight> &out)
+void FixFluidbedCFD::map_atom(int i, const double *x, const FluidbedParticleGeom &g, std::vector<fl::CellWeight> &out)
 {
-  FluidbedParticleGeom g;
-  drag->geometry(i, g);
   fl::map_particle(grid, mapping, x, g.semi, g.rot, out);
   for (auto &cw : out) {
     std::size_t local;
@@ -502,7 +500,7 @@ void FixFluidbedCFD::deposit_particles(FixFluidbedDrag *d)
                    atom->tag[i], "xyz"[k], x[i][k], grid.lo[k], grid.hi(k));
     FluidbedParticleGeom g;
     drag->geometry(i, g);
-    map_atom(i, x[i], scratch);
+    map_atom(i, x[i], g, scratch);
     for (const auto &cw : scratch) {
       const double wv = cw.w * g.volume;
       solids[cw.cell] += wv;
@@ -546,7 +544,9 @@ bool FixFluidbedCFD::local_fluid(int i, const double *x, FluidbedLocalFluid &out
     if (nw == 0) return false;
   } else {
     if (x[2] >= grid.hi(2)) return false;
-    map_atom(i, x, scratch);
+    FluidbedParticleGeom g;
+    drag->geometry(i, g);
+    map_atom(i, x, g, scratch);
     w = scratch.data();
     nw = scratch.size();
   }
@@ -583,7 +583,6 @@ bool FixFluidbedCFD::local_fluid(int i, const double *x, FluidbedLocalFluid &out
 void FixFluidbedCFD::solve_fluid(FixFluidbedDrag *d, const double *kcoef)
 {
   drag = d;
-  const std::size_t nc = block.size();
   fl::FluidSolver &S = *solver;
   std::fill(S.beta.begin(), S.beta.end(), 0.0);
   for (int m = 0; m < 3; m++) std::fill(S.source[m].begin(), S.source[m].end(), 0.0);
@@ -621,7 +620,6 @@ void FixFluidbedCFD::solve_fluid(FixFluidbedDrag *d, const double *kcoef)
   } catch (std::exception &e) {
     error->all(FLERR, "Fix fluidbed/cfd {}: {} at step {}", id, e.what(), update->ntimestep);
   }
-  (void) nc;
   if (!report.converged && comm->me == 0)
     error->warning(FLERR, "Fix fluidbed/cfd: pressure solve stopped at maxiter {} with residual {:.3g} > tol {:.3g}",
                    params.maxiter, report.residual, params.tol);

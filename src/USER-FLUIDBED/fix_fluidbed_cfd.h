@@ -28,6 +28,7 @@ FixStyle(fluidbed/cfd,FixFluidbedCFD);
 namespace LAMMPS_NS {
 
 class FixFluidbedDrag;
+struct FluidbedParticleGeom;
 
 // What the fluid grid tells about the fluid around one particle (weighted average over the particle's cells).
 struct FluidbedLocalFluid {
@@ -122,7 +123,8 @@ class FixFluidbedCFD : public Fix {
   std::vector<double> state_global(bool all);
   void load_state_global(const double *state, bool have_old_flux);
 
-  void map_atom(int i, const double *x, std::vector<fluidbed::fluid::CellWeight> &out);
+  // mapping weights of atom i (geometry g) as local cell indices of this rank's block
+  void map_atom(int i, const double *x, const FluidbedParticleGeom &g, std::vector<fluidbed::fluid::CellWeight> &out);
   void update_outputs();
   void write_vtk(bigint step);
 };
