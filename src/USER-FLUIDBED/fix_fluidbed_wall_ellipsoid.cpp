@@ -123,10 +123,9 @@ int FixFluidbedWallEllipsoid::setmask()
 
 void FixFluidbedWallEllipsoid::init()
 {
-  avec = dynamic_cast<AtomVecEllipsoid *>(atom->style_match("ellipsoid"));
-  // atom_style ellipsoid (spheres: equal shape values), or atom_style sphere for beds of spheres only
-  sphere_style = !(avec && atom->ellipsoid_flag);
-  if (sphere_style && !(atom->radius_flag && atom->omega_flag && atom->rmass_flag && atom->torque_flag))
+  avec = fluidbed_atoms::ellipsoid_style(atom);
+  sphere_style = avec == nullptr;
+  if (sphere_style && !fluidbed_atoms::sphere_style_usable(atom))
     error->all(FLERR, "{} requires atom_style ellipsoid or sphere", STYLE);
   constants = ct::model_constants(coeff);
 }

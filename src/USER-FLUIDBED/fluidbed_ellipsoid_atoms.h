@@ -7,6 +7,7 @@
 #ifndef LMP_FLUIDBED_ELLIPSOID_ATOMS_H
 #define LMP_FLUIDBED_ELLIPSOID_ATOMS_H
 
+#include "atom.h"
 #include "atom_vec_ellipsoid.h"
 #include "math_extra.h"
 
@@ -14,6 +15,19 @@
 
 namespace LAMMPS_NS {
 namespace fluidbed_atoms {
+
+// The atom styles the contact styles accept: atom_style ellipsoid (spheres: equal shape values), whose
+// atom vector this returns, or else (nullptr) a bed of spheres with radius and omega (atom_style
+// sphere, fix nve/sphere), usable if sphere_style_usable().
+inline AtomVecEllipsoid *ellipsoid_style(Atom *atom)
+{
+  auto *avec = dynamic_cast<AtomVecEllipsoid *>(atom->style_match("ellipsoid"));
+  return (avec && atom->ellipsoid_flag) ? avec : nullptr;
+}
+inline bool sphere_style_usable(const Atom *atom)
+{
+  return atom->radius_flag && atom->omega_flag && atom->rmass_flag && atom->torque_flag;
+}
 
 inline fluidbed::contact::EllipsoidPose pose(const AtomVecEllipsoid::Bonus &b, const double *x)
 {

@@ -179,12 +179,10 @@ void PairFluidbedHertzEllipsoid::coeff(int narg, char **arg)
 
 void PairFluidbedHertzEllipsoid::init_style()
 {
-  avec = dynamic_cast<AtomVecEllipsoid *>(atom->style_match("ellipsoid"));
-  // atom_style ellipsoid (spheres: equal shape values), or atom_style sphere for beds of spheres only
-  // (radius and omega; integrated by fix nve/sphere)
-  sphere_style = !(avec && atom->ellipsoid_flag);
+  avec = fluidbed_atoms::ellipsoid_style(atom);
+  sphere_style = avec == nullptr;
   if (sphere_style) {
-    if (!atom->radius_flag || !atom->omega_flag || !atom->rmass_flag || !atom->torque_flag)
+    if (!fluidbed_atoms::sphere_style_usable(atom))
       error->all(FLERR, "{} requires atom_style ellipsoid (spheres are ellipsoids with equal shape values) "
                  "or atom_style sphere", STYLE);
   } else if (!atom->rmass_flag || !atom->angmom_flag || !atom->torque_flag) {
