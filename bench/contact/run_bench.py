@@ -4,7 +4,11 @@
 Times are CPU times of the loop (wall time x LAMMPS' "CPU use"), so that other jobs on the
 machine distort them less. Input: the packed beds written by examples/poured-packing (packed.AR<ar>.data, 1215 particles in a
 10 dv x 10 dv box), replicated R x R in x and y with periodic sides and the floor wall kept
-(R = 3: ~11k particles). Each variant runs STEPS steps on one MPI rank; the best of REPEAT runs is
+(R = 3: ~11k particles). Removing the side walls of the poured box releases their stress: the
+replicated bed first jumps and falls back (contacts 26k -> 6k -> 21k within 3000 steps), so it is
+settled again before timing: --relax steps with viscous damping (tau = 2 ms) and twice as many
+without, by our styles; the settled beds are kept in bench/contact/output/ for later runs (delete
+them after changing the poured beds). Each variant runs STEPS steps on one MPI rank; the best of REPEAT runs is
 kept. Printed: steps/s of every variant and the ratios that count:
 
   * our style on spheres vs LAMMPS gran/hertz/history (and pair granular hertz/material + mindlin,
@@ -33,7 +37,6 @@ comm_modify vel yes
 newton on
 {style_lines}
 read_data {data}
-replicate {rep} {rep} 1
 neighbor 1e-4 bin
 neigh_modify delay 0 every 1 check yes
 fix g all gravity 9.81 vector 0 0 -1
@@ -70,10 +73,57 @@ fix w all wall/gran granular hertz/material 7.69e6 0.34 0.3 tangential mindlin 9
 fix i all nve/sphere""", thermo="")
 
 
+RELAX = """units si
+boundary p p f
+comm_modify vel yes
+newton on
+atom_style ellipsoid
+read_data {data}
+replicate {rep} {rep} 1
+neighbor 1e-4 bin
+neigh_modify delay 0 every 1 check yes
+fix g all gravity 9.81 vector 0 0 -1
+timestep 2e-6
+pair_style fluidbed/hertz/ellipsoid
+pair_coeff * * E 1e7 nu 0.3 mu_s 0.1 c_n 0.3 c_t 0.3 mu_r 0
+fix w all fluidbed/wall/ellipsoid E 1e7 nu 0.3 mu_s 0.1 c_n 0.3 c_t 0.3 mu_r 0 zplane 0 NULL
+fix i all nve/asphere
+compute cp all pair fluidbed/hertz/ellipsoid
+thermo_style custom step atoms ke c_cp[1]
+thermo 1000
+# tau = m / gamma = 2 ms for particles of dv = 1 mm, density 2500 (the poured beds)
+variable gamma equal 2500*PI/6*1e-9/2e-3
+fix damp all viscous ${{gamma}}
+run {relax}
+unfix damp
+run {relax2}
+write_data {out} nocoeff
+"""
+
+
+def relaxed_bed(lmp, src, rep, relax, workdir):
+    """The replicated poured bed settled again (see the module doc); cached in bench/contact/output."""
+    outdir = os.path.join(here, "output")
+    os.makedirs(outdir, exist_ok=True)
+    name = os.path.basename(src).replace(".data", ".R%d.relax%d.data" % (rep, relax))
+    out = os.path.join(outdir, name)
+    if os.path.exists(out) and os.path.getmtime(out) > os.path.getmtime(src):
+        return out
+    deck = RELAX.format(data=src, rep=rep, relax=relax, relax2=2 * relax, out=out)
+    path = os.path.join(workdir, "in.relax." + name)
+    open(path, "w").write(deck)
+    print("settling %s (%d + %d steps) ..." % (name, relax, 2 * relax), flush=True)
+    p = subprocess.run([lmp, "-in", path, "-log", path.replace("in.relax", "log.relax")], cwd=workdir,
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+    if p.returncode != 0 or not os.path.exists(out):
+        sys.exit("lmp failed settling %s:\n%s" % (name, p.stdout[-3000:]))
+    return out
+
+
 def sphere_data(src, dst):
     """atom_style ellipsoid data (spherical shapes) -> atom_style sphere data (same atoms)."""
     text = open(src).read()
-    shapes = {}
+    shapes, density = {}, {}
     m = re.search(r"\nEllipsoids\s*\n\n(.*?)(\n\n|\Z)", text, re.S)
     for line in m.group(1).splitlines():
         v = line.split()
@@ -95,11 +145,14 @@ def sphere_data(src, dst):
             continue
         if section == "Atoms" and s:
             v = s.split()  # id type ellipsoidflag density x y z [image]
+            density[v[0]] = float(v[3])
             out.append(" ".join([v[0], v[1], repr(shapes[v[0]]), v[3]] + v[4:]))
             continue
         if section == "Velocities" and s:
-            v = s.split()  # id vx vy vz lx ly lz -> id vx vy vz wx wy wz (spheres at rest: 0)
-            out.append(" ".join(v[:4] + ["0", "0", "0"]))
+            v = s.split()  # id vx vy vz lx ly lz -> id vx vy vz wx wy wz, omega = L / (2/5 m r^2)
+            r = 0.5 * shapes[v[0]]
+            inertia = 0.4 * density[v[0]] * 4.0 / 3.0 * 3.141592653589793 * r ** 5
+            out.append(" ".join(v[:4] + [repr(float(x) / inertia) for x in v[4:7]]))
             continue
         out.append(line)
     open(dst, "w").write("\n".join(out) + "\n")
@@ -135,6 +188,7 @@ def main():
     ap.add_argument("--replicate", type=int, default=3)
     ap.add_argument("--steps", type=int, default=1000)
     ap.add_argument("--repeat", type=int, default=2)
+    ap.add_argument("--relax", type=int, default=10000, help="settling steps with damping (and as many without)")
     a = ap.parse_args()
     work = tempfile.mkdtemp(prefix="bench-contact-")
     results = {}
@@ -142,7 +196,7 @@ def main():
     def best(name, cfg, data):
         times = []
         for r in range(a.repeat):
-            deck = COMMON.format(data=data, rep=a.replicate, steps=a.steps, **cfg)
+            deck = COMMON.format(data=data, steps=a.steps, **cfg)
             times.append(run(a.lmp, deck, work, "%s.%d" % (re.sub(r"[^A-Za-z0-9.]+", "_", name), r)))
         results[name] = min(times, key=lambda t: t[0])
         loop, steps, atoms, last, sections = results[name]
@@ -157,11 +211,13 @@ def main():
         print("%-22s atoms %6d  %8.1f steps/CPU-s  pair %.3f s  fixes %.3f s  %s"
               % (name, atoms, steps / loop, sections.get("Pair", 0), sections.get("Modify", 0), extra), flush=True)
 
+    beds = {}
     for ar in ("1.0", "0.5", "2.0"):
         data = os.path.join(a.beds, "packed.AR%s.data" % ar)
         if not os.path.exists(data):
             sys.exit("missing %s: run examples/poured-packing/run.sh first" % data)
-    spheres = os.path.join(a.beds, "packed.AR1.0.data")
+        beds[ar] = relaxed_bed(a.lmp, data, a.replicate, a.relax, work)
+    spheres = beds["1.0"]
     sphere_file = os.path.join(work, "packed.spheres.data")
     sphere_data(spheres, sphere_file)
     best("ours AR 1", OURS, spheres)
@@ -169,10 +225,10 @@ def main():
     best("ours AR 1 sphere style", OURS_SPHERE, sphere_file)
     best("gran/hertz/history", GRAN_HERTZ, sphere_file)
     best("granular (mindlin)", GRANULAR, sphere_file)
-    best("ours AR 0.5", OURS, os.path.join(a.beds, "packed.AR0.5.data"))
-    best("ours AR 0.5 profiled", OURS_PROFILED, os.path.join(a.beds, "packed.AR0.5.data"))
-    best("ours AR 2", OURS, os.path.join(a.beds, "packed.AR2.0.data"))
-    best("ours AR 2 profiled", OURS_PROFILED, os.path.join(a.beds, "packed.AR2.0.data"))
+    best("ours AR 0.5", OURS, beds["0.5"])
+    best("ours AR 0.5 profiled", OURS_PROFILED, beds["0.5"])
+    best("ours AR 2", OURS, beds["2.0"])
+    best("ours AR 2 profiled", OURS_PROFILED, beds["2.0"])
 
     t = {k: v[0] / v[1] for k, v in results.items()}
     pair = {k: v[4].get("Pair", 0) / v[1] for k, v in results.items()}

@@ -28,6 +28,7 @@
 #include "fluidbed_ellipsoid_atoms.h"
 
 #include "contact/model_options.h"
+#include "contact/sphere_pair.h"
 
 #include <chrono>
 #include <cmath>
@@ -407,11 +408,36 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
       const ct::Vec3 x_j{x[j][0], x[j][1], x[j][2]};
       if (PROFILE) t0 = Clock::now();
       if (sphere_i && prepared_index[j] < 0) {
-        // two spheres: the closed form of the detector, without the search set-up
-        g.touching = false;
-        g.normal = ct::Vec3{0.0, 0.0, 0.0};
-        g.separation = 0.0;
-        ct::sphere_contact(x_i, bound_i, x_j, bounding[j], g);
+        // two spheres: closed-form geometry and force model in one kernel (core/contact/
+        // sphere_pair.h); the warm-start normal (history[3..5]) is not used and stays zero
+        ct::SpherePairForces sf;
+        if (touch[jj] == 0) history[0] = history[1] = history[2] = 0.0;  // a new contact
+        const double mass_i = rmass[i], mass_j = rmass[j];
+        const bool touching = ct::evaluate_sphere_pair(
+            {-delx, -dely, -delz}, rsq, bound_i, bounding[j], v[i], v[j], omega[i], omega[j],
+            mass_i * mass_j / (mass_i + mass_j), constants_i[type[j]], opts, dt, history,
+            update_history, sf);
+        if (PROFILE) weighted[OUT_MODEL_TIME] += seconds(t0, Clock::now());
+        if (!touching) {  // only at |d| = r_i + r_j in floating point
+          touch[jj] = 0;
+          continue;
+        }
+        touch[jj] = 1;
+        contacts += share;
+        for (int k = 0; k < 3; k++) {
+          f[i][k] += sf.force_i[k];
+          torque[i][k] += sf.torque_i[k];
+        }
+        if (newton_pair || j < nlocal) {
+          for (int k = 0; k < 3; k++) {
+            f[j][k] -= sf.force_i[k];
+            torque[j][k] += sf.torque_j[k];
+          }
+        }
+        if (evflag)
+          ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, sf.force_i[0], sf.force_i[1],
+                       sf.force_i[2], delx, dely, delz);
+        continue;
       } else {
         // conservative advancement of a pair apart: history[0] holds the margin M = g - mu_i - mu_j
         // (g = -f(n) the gap along its separating direction n when last tested, mu the motion

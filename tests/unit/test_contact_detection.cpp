@@ -203,6 +203,98 @@ TEST(ContactDetection, RandomSpheroidPairsMatchBruteForce)
   EXPECT_EQ(detector.counters().failures, 0);
 }
 
+// A pair apart: the returned direction separates with the returned gap (a lower bound of the
+// distance, the largest gap over all directions, by brute force), and the search's refinement of
+// the gap gets it close to that distance (the margin of the pair style's skipping).
+TEST(ContactDetection, SeparatedPairsReturnNearlyTheLargestGap)
+{
+  std::mt19937 rng(77031);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  ct::EllipsoidContactDetector detector;
+  const double ars[] = {0.25, 0.5, 2.0, 5.0, 1.0, 3.0};
+  std::vector<double> ratios;
+  for (int trial = 0; trial < 60; ++trial) {
+    const double ar_a = ars[trial % 6], ar_b = ars[(trial / 6) % 6];
+    const double ra = 0.5 + 0.5 * uni(rng), rb = 0.5 + 0.5 * uni(rng);
+    auto rand_axis = [&]() { return V{uni(rng) - 0.5, uni(rng) - 0.5, uni(rng) - 0.5}; };
+    const V ka = rand_axis(), kb = rand_axis();
+    const double ta = 2 * kPi * uni(rng), tb = 2 * kPi * uni(rng);
+    const V u = unit(rand_axis());
+    RefEllipsoid A = make_ref({0.1, -0.2, 0.3}, ra, ra, ar_a * ra, ka, ta);
+    RefEllipsoid B = make_ref({0, 0, 0}, rb, rb, ar_b * rb, kb, tb);
+    const double reach = A.support(u) - dotp(u, A.c) + B.support(-1.0 * u);
+    B.c = A.c + ((1.0 + 0.2 * uni(rng)) * reach) * u;  // apart along u at least
+    const ct::EllipsoidPose pa = pose_of(A, ka, ta), pb = pose_of(B, kb, tb);
+    const double bound = std::max({ra, ar_a * ra}) + std::max({rb, ar_b * rb});
+    if (len(B.c - A.c) >= bound) continue;  // the bounding-sphere test alone decides
+    const ct::ContactGeometry g = detector.detect(pa, pb);
+    ASSERT_FALSE(g.touching) << "trial " << trial;
+    ASSERT_GT(g.separation, 0.0) << "trial " << trial;
+    const V n = as_v(g.normal);
+    EXPECT_NEAR(len(n), 1.0, 1e-12);
+    // the gap along n from the reference support functions
+    const double gap = -(A.support(n) + B.support(-1.0 * n));
+    EXPECT_NEAR(g.separation, gap, 1e-12 * reach) << "trial " << trial;
+    const double distance = -brute_force_depth(A, B).depth;
+    EXPECT_LE(g.separation, distance * (1.0 + 1e-9)) << "trial " << trial;
+    ratios.push_back(g.separation / distance);
+  }
+  ASSERT_GT(ratios.size(), 20u);
+  std::sort(ratios.begin(), ratios.end());
+  EXPECT_GT(ratios[ratios.size() / 2], 0.999);  // median
+  EXPECT_GT(ratios[ratios.size() / 10], 0.9);   // 10th percentile
+}
+
+// The last Newton step applied by Taylor expansion (DetectionSettings::final_step) against the
+// same search that evaluates again and tests the gradient (final_step = 0), from warm starts
+// 1e-9 - 1e-6 rad off the common normal (a contact followed from the last time step).
+TEST(ContactDetection, LinearizedFinalStepMatchesFullEvaluation)
+{
+  std::mt19937 rng(5150);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  ct::DetectionSettings exact_settings;
+  exact_settings.final_step = 0.0;
+  ct::EllipsoidContactDetector fast, exact(exact_settings);
+  const double ars[] = {0.25, 0.5, 2.0, 5.0, 1.0, 3.0};
+  int tested = 0, one_step = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const double ar_a = ars[trial % 6], ar_b = ars[(trial / 6) % 6];
+    const double ra = 0.5 + 0.5 * uni(rng), rb = 0.5 + 0.5 * uni(rng);
+    auto rand_axis = [&]() { return V{uni(rng) - 0.5, uni(rng) - 0.5, uni(rng) - 0.5}; };
+    const V ka = rand_axis(), kb = rand_axis();
+    const double ta = 2 * kPi * uni(rng), tb = 2 * kPi * uni(rng);
+    const V u = unit(rand_axis());
+    RefEllipsoid A = make_ref({0.1, -0.2, 0.3}, ra, ra, ar_a * ra, ka, ta);
+    RefEllipsoid B = make_ref({0, 0, 0}, rb, rb, ar_b * rb, kb, tb);
+    const double reach = A.support(u) - dotp(u, A.c) + B.support(-1.0 * u);
+    B.c = A.c + ((0.9 + 0.099 * uni(rng)) * reach) * u;
+    const ct::PreparedEllipsoid pa = ct::prepare(pose_of(A, ka, ta)), pb = ct::prepare(pose_of(B, kb, tb));
+    const ct::ContactGeometry cold = exact.detect(pa, pb);
+    if (!cold.touching) continue;
+    const V t = unit(cross(as_v(cold.normal), rand_axis()));
+    const double angle = std::pow(10.0, -9.0 + 3.0 * uni(rng));
+    const ct::Vec3 warm{cold.normal[0] + angle * t.x, cold.normal[1] + angle * t.y,
+                        cold.normal[2] + angle * t.z};
+    const ct::ContactGeometry gf = fast.detect(pa, pb, &warm), ge = exact.detect(pa, pb, &warm);
+    ASSERT_TRUE(gf.touching && ge.touching) << "trial " << trial;
+    ++tested;
+    if (gf.iterations == 1) ++one_step;
+    const double amin = std::min({A.a[0], A.a[1], A.a[2], B.a[0], B.a[1], B.a[2]});
+    EXPECT_NEAR(gf.overlap, ge.overlap, 1e-12 * amin) << "trial " << trial;
+    EXPECT_NEAR(len(as_v(gf.normal) - as_v(ge.normal)), 0.0, 1e-10) << "trial " << trial;
+    EXPECT_NEAR(len(as_v(gf.normal)), 1.0, 1e-14) << "trial " << trial;
+    EXPECT_NEAR(len(as_v(gf.point) - as_v(ge.point)), 0.0, 1e-10 * amin) << "trial " << trial;
+    EXPECT_NEAR(len(as_v(gf.surface_a) - as_v(ge.surface_a)), 0.0, 1e-10 * amin) << "trial " << trial;
+    EXPECT_NEAR(len(as_v(gf.surface_b) - as_v(ge.surface_b)), 0.0, 1e-10 * amin) << "trial " << trial;
+    EXPECT_NEAR(gf.contact_radius, ge.contact_radius, 1e-9 * ge.contact_radius) << "trial " << trial;
+    // and the independent properties of the surface points
+    EXPECT_NEAR(A.implicit(as_v(gf.surface_a)), 1.0, 1e-10);
+    EXPECT_NEAR(B.implicit(as_v(gf.surface_b)), 1.0, 1e-10);
+  }
+  EXPECT_GT(tested, 60);
+  EXPECT_GT(one_step, tested / 2);  // the shortcut was taken
+}
+
 // Warm start from a perturbed stored normal converges to the same contact.
 TEST(ContactDetection, WarmStartGivesSameContact)
 {

@@ -6,6 +6,8 @@
 //    tangential laws and both lever conventions: forces, torques and the advanced history to
 //    round-off (2e-12, plus the round-off of the radii relative to the overlap: the two paths
 //    compute delta_n with different formulas);
+//  * the fused sphere-pair kernel (evaluate_sphere_pair: geometry and model in one) against the
+//    closed-form geometry + the general kernel it replaces, to round-off;
 //  * the precomputed constants and the shared square roots of the kernel against a reference
 //    written here from the per-contact sub-models (hertz_normal_force, langston_*, ...);
 //  * the cheap classifications certainly_apart / certainly_touching against the full detector
@@ -13,6 +15,7 @@
 //    advancement of pairs apart against the exact overlap after random rigid motions.
 #include "contact/ellipsoid_contact.h"
 #include "contact/hertz_mindlin.h"
+#include "contact/sphere_pair.h"
 
 #include <gtest/gtest.h>
 
@@ -169,6 +172,59 @@ TEST(ContactFastPaths, SpherePathMatchesGeneralSearchAndModel) {
   EXPECT_GT(sliding, 400);
   EXPECT_GT(sticking, 400);
   EXPECT_EQ(general.counters().failures, 0);
+}
+
+// The fused sphere-pair kernel of the pair loop against sphere_contact + evaluate_contact (the
+// path compared with the general search above), for both laws, both lever conventions, both
+// damping prefactors, with and without history update; spheres apart give no contact.
+TEST(ContactFastPaths, FusedSphereKernelMatchesGeometryPlusModel) {
+  std::mt19937 rng(4711);
+  const ct::TangentialModel laws[2] = {ct::TangentialModel::Langston, ct::TangentialModel::Mindlin};
+  const ct::LeverConvention levers[2] = {ct::LeverConvention::ContactPoint,
+                                         ct::LeverConvention::LammpsGranular};
+  int sliding = 0, sticking = 0, rolling = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const Case c = random_sphere_case(rng);
+    ct::ModelOptions options;
+    options.tangential = laws[trial % 2];
+    options.lever = levers[(trial / 2) % 2];
+    options.normal_damping_prefactor = (trial / 4) % 2 ? 6.0 : 8.0;
+    const bool update = (trial / 8) % 4 != 0;
+    const ct::ModelConstants mc = ct::model_constants(c.coeff);
+
+    ct::ContactGeometry g;
+    ASSERT_TRUE(ct::sphere_contact(c.ca, c.ra, c.cb, c.rb, g));
+    double hg[3] = {c.history[0], c.history[1], c.history[2]};
+    const ct::ContactForces ref = ct::evaluate_contact(g, c.kin, mc, options, 2e-6, hg, update);
+
+    const ct::Vec3 d{c.cb[0] - c.ca[0], c.cb[1] - c.ca[1], c.cb[2] - c.ca[2]};
+    double hf[3] = {c.history[0], c.history[1], c.history[2]};
+    ct::SpherePairForces sf;
+    ASSERT_TRUE(ct::evaluate_sphere_pair(d, d[0] * d[0] + d[1] * d[1] + d[2] * d[2], c.ra, c.rb,
+                                         c.kin.v_i.data(), c.kin.v_j.data(), c.kin.omega_i.data(),
+                                         c.kin.omega_j.data(), c.kin.meff, mc, options, 2e-6, hf,
+                                         update, sf));
+    ct::ContactForces fused;
+    fused.force_i = sf.force_i;
+    fused.torque_i = sf.torque_i;
+    fused.torque_j = sf.torque_j;
+    fused.normal_elastic = sf.normal_elastic;
+    fused.sliding = sf.sliding;
+    expect_same_forces(fused, hf, ref, hg, std::max(c.ra, c.rb), 1e-12, trial);
+    (ref.sliding ? sliding : sticking)++;
+    if (c.coeff.rolling_friction > 0.0) ++rolling;
+
+    // the same spheres moved apart: no contact
+    const double far = (c.ra + c.rb) / std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * 1.001;
+    const ct::Vec3 d_apart{far * d[0], far * d[1], far * d[2]};
+    EXPECT_FALSE(ct::evaluate_sphere_pair(
+        d_apart, d_apart[0] * d_apart[0] + d_apart[1] * d_apart[1] + d_apart[2] * d_apart[2], c.ra,
+        c.rb, c.kin.v_i.data(), c.kin.v_j.data(), c.kin.omega_i.data(), c.kin.omega_j.data(),
+        c.kin.meff, mc, options, 2e-6, hf, update, sf));
+  }
+  EXPECT_GT(sliding, 400);
+  EXPECT_GT(sticking, 400);
+  EXPECT_GT(rolling, 1000);
 }
 
 // The same with the general search started off the centre line (1e-4 rad): the Newton search

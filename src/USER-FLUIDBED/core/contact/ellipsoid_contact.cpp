@@ -83,8 +83,9 @@ struct OverlapFunction {
     e.sa = std::sqrt(dot3(n, e.man));
     e.sb = std::sqrt(dot3(n, e.mbn));
     e.f = e.sa + e.sb - dot3(n, d);
-    e.ia = 1.0 / e.sa;
-    e.ib = 1.0 / e.sb;
+    const double inv = 1.0 / (e.sa * e.sb);  // one division for 1/s_A and 1/s_B
+    e.ia = e.sb * inv;
+    e.ib = e.sa * inv;
     for (int k = 0; k < 3; ++k) {
       e.p[k] = e.man[k] * e.ia;
       e.q[k] = e.mbn[k] * e.ib;
@@ -176,6 +177,32 @@ inline void iteration_step(const OverlapFunction &fn, const Evaluation &e, const
 // the gradient)
 inline bool small_newton_step(const StepResult &s) { return s.newton_step && s.step2 < 1e-4; }
 
+// The last Newton step s (|s| below DetectionSettings::final_step, a Newton step of a positive
+// definite reduced Hessian) applied to the evaluation e at n by Taylor expansion instead of a new
+// evaluation: Newton's error after the step is O(|s|^2), which is also the error of the expansion:
+//   n1 = (n + s)(1 - |s|^2/2)                      (|n + s|^2 = 1 + |s|^2, s tangent)
+//   p1 = p + H_A s, H_A = (M_A - p p^T)/s_A       (dp/dn, H_A n = 0; the same for q and B)
+//   s_A1 = p1.n1                                  (= s_A + p.s to first order)
+//   f1 = f + g_t.s / 2                            (f + g_t.s + s^T (H - f I) s / 2, (H - f I) s = -g_t)
+// The surface points, s_A, s_B (hence R*) and n are thus accurate to O(|s|^2 L) and f to
+// O(|s|^3 L); g is not needed after the last step.
+inline void final_newton_step(const OverlapFunction &fn, Evaluation &e, const Vec3 &n,
+                              const StepResult &st) {
+  const Vec3 &s = st.step;
+  const Vec3 mas = sym_mul(fn.ma, s), mbs = sym_mul(fn.mb, s);
+  const double ps = dot3(e.p, s), qs = dot3(e.q, s);
+  const double shrink = 1.0 - 0.5 * st.step2;
+  const double f1 = e.f + 0.5 * dot3(st.gt, s);
+  for (int k = 0; k < 3; ++k) {
+    e.n[k] = (n[k] + s[k]) * shrink;
+    e.p[k] += (mas[k] - e.p[k] * ps) * e.ia;
+    e.q[k] += (mbs[k] - e.q[k] * qs) * e.ib;
+  }
+  e.sa = dot3(e.p, e.n);
+  e.sb = dot3(e.q, e.n);
+  e.f = f1;
+}
+
 // a warm start is the unit normal of the last step: normalise only what is not unit already
 inline Vec3 start_direction(const Vec3 &start) {
   const double start2 = dot3(start, start);
@@ -201,22 +228,40 @@ SearchResult newton_on_sphere(const OverlapFunction &fn, const Vec3 &start, doub
   bool evaluated = false;
   bool unit = true;  // n normalised (else: the unnormalised sum of the last small Newton step)
   StepResult st;
+  // separated: the search goes on towards the largest gap -f (the distance of the bodies) until
+  // |g_t| <= separation_tolerance L or separation_iterations more evaluations; the best separating
+  // direction is returned (its gap is the margin of the conservative advancement)
+  const double sep_tol = settings.separation_tolerance * scale;
+  const double sep_tol2 = sep_tol * sep_tol;
+  int refine = -1;  // evaluations since the first separating direction
   for (int it = 0; it < settings.max_iterations; ++it) {
     evaluate_iterate(fn, n, unit, e);
     evaluated = true;
     r.iterations = it + 1;
-    if (e.f < 0.0) {  // a separating direction: no contact
+    if (refine >= 0 || e.f < 0.0) {  // a separating direction (now or before): no contact
+      if (!r.separated || e.f < r.overlap) {
+        r.normal = n;
+        r.overlap = e.f;
+      }
       r.separated = true;
-      r.normal = n;
-      r.overlap = e.f;
-      return r;
+      if (++refine > settings.separation_iterations) return r;
+      iteration_step(fn, e, n, scale, sep_tol2, st);
+      if (st.converged) return r;
+    } else {
+      iteration_step(fn, e, n, scale, tol2, st);
     }
-    iteration_step(fn, e, n, scale, tol2, st);
     if (st.converged) {
       r.converged = true;
       break;
     }
     const Vec3 &step = st.step;
+    if (!r.separated && st.newton_step && st.step2 < settings.final_step * settings.final_step) {
+      final_newton_step(fn, e, n, st);
+      r.converged = true;
+      r.normal = e.n;
+      r.overlap = e.f;
+      return r;
+    }
     if (small_newton_step(st)) {
       n = Vec3{n[0] + step[0], n[1] + step[1], n[2] + step[2]};  // normalised before evaluating
       unit = false;
@@ -237,12 +282,14 @@ SearchResult newton_on_sphere(const OverlapFunction &fn, const Vec3 &start, doub
     }
     evaluated = false;
     if (!accepted) {
+      if (r.separated) return r;
       // no decrease representable in floating point: converged if the gradient is tiny
       r.converged = st.gt2 <= 1e-16 * scale * scale;  // |g_t| <= 1e-8 L
       evaluated = true;  // e is still the evaluation at n
       break;
     }
   }
+  if (r.separated) return r;  // iteration limit while refining the gap
   if (!evaluated) evaluate_iterate(fn, n, unit, e);  // iteration limit reached after a step
   r.normal = n;
   r.overlap = e.f;
@@ -338,9 +385,9 @@ void EllipsoidContactDetector::detect_into(const PreparedEllipsoid &pa, const Pr
   out.separation = 0.0;
   const Vec3 d{pb.centre[0] - pa.centre[0], pb.centre[1] - pa.centre[1],
                pb.centre[2] - pa.centre[2]};
-  const double dist = std::sqrt(dot3(d, d));
+  const double dist2 = dot3(d, d);
   const double ra = pa.bound, rb = pb.bound;
-  if (dist >= ra + rb) return;
+  if (dist2 >= (ra + rb) * (ra + rb)) return;
   ++counters_.calls;
 
   if (pa.sphere && pb.sphere && settings_.sphere_closed_form) {
@@ -352,6 +399,7 @@ void EllipsoidContactDetector::detect_into(const PreparedEllipsoid &pa, const Pr
   const double scale = std::max(ra, rb);
   // the centre line: the start without a warm one, and a multi-start candidate
   auto centre_line = [&]() {
+    const double dist = std::sqrt(dist2);
     return dist > 0.0 ? Vec3{d[0] / dist, d[1] / dist, d[2] / dist} : Vec3{0.0, 0.0, 1.0};
   };
 

@@ -177,6 +177,15 @@ struct DetectionSettings {
   // converged when |tangential gradient of f| < gradient_tolerance * (largest semi-axis of the pair)
   double gradient_tolerance = 1e-10;
   int max_iterations = 50;  // per start
+  // a Newton step shorter than this (radians; positive definite reduced Hessian) is the last one:
+  // applied by Taylor expansion of the last evaluation, accurate to O(step^2) like the step itself
+  // (0: always evaluate again and test the gradient)
+  double final_step = 1e-6;
+  // a pair found apart: further Newton iterations towards the largest gap (at most
+  // separation_iterations, until |g_t| <= separation_tolerance * L), so that the gap kept as the
+  // margin of the pair style's conservative advancement lets it skip the pair for longer
+  double separation_tolerance = 1e-3;
+  int separation_iterations = 3;
   // closed forms for sphere pairs (off only in tests: the general search then runs on spheres)
   bool sphere_closed_form = true;
 };

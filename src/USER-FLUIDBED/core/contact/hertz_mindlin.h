@@ -121,29 +121,119 @@ inline Vec3 cross(const Vec3 &a, const Vec3 &b) {
 }
 // Rotate the stored tangential displacement into the current tangent plane, keeping its length
 // (Luding 2008, Granular Matter 10:235, Eq. 17; as LAMMPS pair granular). LAMMPS skips the
-// update when the normal part is negligible against the Coulomb limit; `always` ignores that test.
-inline void rotate_into_tangent_plane(double *h, const Vec3 &n, bool always,
-                                      double normal_stiffness, double coulomb_limit) {
+// update when the normal part is negligible against the Coulomb limit (the mindlin law here).
+inline void rotate_into_tangent_plane(double *h, const Vec3 &n, double normal_stiffness,
+                                      double coulomb_limit) {
   const double along = h[0] * n[0] + h[1] * n[1] + h[2] * n[2];
-  if (!always && !(std::fabs(along) * normal_stiffness > 1e-10 * coulomb_limit)) return;
+  if (!(std::fabs(along) * normal_stiffness > 1e-10 * coulomb_limit)) return;
   const double before = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
   for (int k = 0; k < 3; ++k) h[k] -= along * n[k];
   const double after = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
   const double factor = after > 0.0 ? before / after : 0.0;
   for (int k = 0; k < 3; ++k) h[k] *= factor;
 }
+// The same rotation, always done (the langston law): |h| before / after as one square root.
+inline void rotate_into_tangent_plane(double *h, const Vec3 &n) {
+  const double along = h[0] * n[0] + h[1] * n[1] + h[2] * n[2];
+  const double before2 = h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
+  for (int k = 0; k < 3; ++k) h[k] -= along * n[k];
+  const double after2 = h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
+  const double factor = after2 > 0.0 ? std::sqrt(before2 / after2) : 0.0;
+  for (int k = 0; k < 3; ++k) h[k] *= factor;
+}
 }  // namespace detail
+
+#if defined(__GNUC__)
+#define FLUIDBED_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define FLUIDBED_ALWAYS_INLINE inline
+#endif
+
+// The tangential force f_t of a touching contact (mindlin or langston law, the equations at the
+// top of this file) from the normal n, the tangential relative velocity u_t, F_cn = f_elastic,
+// the normal force f_normal = F_cn + eta_n u_n, eta_n, sqrt(R* delta) and delta; advances the
+// history h if update_history. Returns true when sliding. Shared by evaluate_contact and
+// evaluate_sphere_pair.
+FLUIDBED_ALWAYS_INLINE bool tangential_force(const Vec3 &n, const Vec3 &u_t, double f_elastic,
+                                             double f_normal, double eta_n, double sqrt_rd,
+                                             double delta, double meff, const ModelConstants &mc,
+                                             const ModelOptions &options, double dt, double *h,
+                                             bool update_history, Vec3 &f_t) {
+  using namespace detail;
+  const InteractionCoefficients &c = mc.coeff;
+  f_t = Vec3{0.0, 0.0, 0.0};
+  if (options.tangential == TangentialModel::Mindlin) {
+    const double k_t = 8.0 * mc.gstar * sqrt_rd;  // k_t = 8 G* sqrt(R* delta)
+    const double eta_t = c.tangential_damping * eta_n;
+    const double coulomb = c.friction * std::fabs(f_normal);
+    if (update_history) {
+      rotate_into_tangent_plane(h, n, k_t, coulomb);
+      for (int d = 0; d < 3; ++d) h[d] += u_t[d] * dt;
+    }
+    for (int d = 0; d < 3; ++d) f_t[d] = -k_t * h[d] - eta_t * u_t[d];
+    const double ft = std::sqrt(dot(f_t, f_t));
+    if (ft > coulomb) {
+      const double hm = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+      if (hm != 0.0) {
+        // as LAMMPS, the displacement is reset to the Coulomb limit even when not advancing
+        for (int d = 0; d < 3; ++d) h[d] = -(coulomb * f_t[d] / ft + eta_t * u_t[d]) / k_t;
+        f_t = scale(coulomb / ft, f_t);
+      } else {
+        f_t = {0.0, 0.0, 0.0};
+      }
+      return true;
+    }
+    return false;
+  }
+  if (!(c.friction > 0.0)) {
+    if (update_history) h[0] = h[1] = h[2] = 0.0;
+    return false;
+  }
+  if (update_history) {
+    rotate_into_tangent_plane(h, n);
+    for (int d = 0; d < 3; ++d) h[d] += u_t[d] * dt;
+  }
+  const double dt_max = mc.dt_max_factor * delta;  // delta_t,max
+  const double hm = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+  const double inv_hm = hm > 0.0 ? 1.0 / hm : 0.0;  // direction h / |h|
+  if (hm >= dt_max) {
+    // Coulomb sliding, f_t = -mu_s F_cn delta_t / |delta_t|; hold |delta_t| at delta_t,max
+    const double f = -c.friction * f_elastic * inv_hm;
+    for (int d = 0; d < 3; ++d) f_t[d] = f * h[d];
+    if (update_history) {
+      const double hold = dt_max * inv_hm;
+      for (int d = 0; d < 3; ++d) h[d] *= hold;
+    }
+    return true;
+  }
+  // |delta_t| < delta_t,max: remaining = 1 - |delta_t|/delta_t,max, shared by
+  // F_ct = mu_s F_cn (1 - remaining^(3/2)) and eta_t = c_t sqrt(6 mu_s m F_cn sqrt(remaining)
+  // / delta_t,max) (the sub-models' min/max clamps are inactive here)
+  const double inv_dt_max = 1.0 / dt_max;
+  const double remaining = 1.0 - hm * inv_dt_max;
+  const double sqrt_remaining = std::sqrt(remaining);
+  const double f_et = c.friction * f_elastic * (1.0 - remaining * sqrt_remaining);
+  const double eta_t = c.tangential_damping *
+                       std::sqrt(6.0 * c.friction * meff * f_elastic * sqrt_remaining * inv_dt_max);
+  const double along_h = -f_et * inv_hm;
+  for (int d = 0; d < 3; ++d) f_t[d] = along_h * h[d] - eta_t * u_t[d];
+  return false;
+}
+
+// M_r = -mu_r F_cn w/|w| (w the relative angular velocity), zero for mu_r = 0 or w = 0.
+FLUIDBED_ALWAYS_INLINE Vec3 rolling_torque(const InteractionCoefficients &c, double f_elastic,
+                                           const Vec3 &w_rel) {
+  if (c.rolling_friction == 0.0) return Vec3{0.0, 0.0, 0.0};
+  const double wm = std::sqrt(detail::dot(w_rel, w_rel));
+  if (wm == 0.0) return Vec3{0.0, 0.0, 0.0};
+  return detail::scale(-c.rolling_friction * f_elastic / wm, w_rel);
+}
 
 // Forces and torques of one touching contact (the equations at the top of this file), with the
 // type pair's precomputed constants. Always inlined (GCC/Clang; the compiler otherwise keeps an
 // out-of-line copy that zero-fills and copies the result structs for every contact): the pair style and the wall fix call it once per
 // contact and step. history (kTangentialHistorySize values) is read and, if update_history,
 // advanced by one step dt (LAMMPS does not advance it during setup).
-#if defined(__GNUC__)
-#define FLUIDBED_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define FLUIDBED_ALWAYS_INLINE inline
-#endif
 FLUIDBED_ALWAYS_INLINE ContactForces evaluate_contact(const ContactGeometry &g, const ContactKinematics &k,
                                       const ModelConstants &mc, const ModelOptions &options,
                                       double dt, double *h, bool update_history) {
@@ -180,67 +270,16 @@ FLUIDBED_ALWAYS_INLINE ContactForces evaluate_contact(const ContactGeometry &g, 
   out.normal_elastic = f_elastic;
 
   // tangential force
-  Vec3 f_t{0.0, 0.0, 0.0};
-  if (options.tangential == TangentialModel::Mindlin) {
-    const double k_t = 8.0 * mc.gstar * sqrt_rd;  // k_t = 8 G* sqrt(R* delta)
-    const double eta_t = c.tangential_damping * eta_n;
-    const double coulomb = c.friction * std::fabs(f_normal);
-    if (update_history) {
-      rotate_into_tangent_plane(h, n, false, k_t, coulomb);
-      for (int d = 0; d < 3; ++d) h[d] += u_t[d] * dt;
-    }
-    for (int d = 0; d < 3; ++d) f_t[d] = -k_t * h[d] - eta_t * u_t[d];
-    const double ft = std::sqrt(dot(f_t, f_t));
-    if (ft > coulomb) {
-      out.sliding = true;
-      const double hm = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-      if (hm != 0.0) {
-        // as LAMMPS, the displacement is reset to the Coulomb limit even when not advancing
-        for (int d = 0; d < 3; ++d) h[d] = -(coulomb * f_t[d] / ft + eta_t * u_t[d]) / k_t;
-        f_t = scale(coulomb / ft, f_t);
-      } else {
-        f_t = {0.0, 0.0, 0.0};
-      }
-    }
-  } else if (c.friction > 0.0) {
-    if (update_history) {
-      rotate_into_tangent_plane(h, n, true, 0.0, 0.0);
-      for (int d = 0; d < 3; ++d) h[d] += u_t[d] * dt;
-    }
-    const double dt_max = mc.dt_max_factor * delta;  // delta_t,max
-    const double hm = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-    const Vec3 direction = hm > 0.0 ? Vec3{h[0] / hm, h[1] / hm, h[2] / hm} : Vec3{0, 0, 0};
-    if (hm >= dt_max) {
-      // Coulomb sliding, f_t = -mu_s F_cn delta_t / |delta_t|; hold |delta_t| at delta_t,max
-      out.sliding = true;
-      f_t = scale(-c.friction * f_elastic, direction);
-      if (update_history)
-        for (int d = 0; d < 3; ++d) h[d] = dt_max * direction[d];
-    } else {
-      // |delta_t| < delta_t,max: remaining = 1 - |delta_t|/delta_t,max, shared by
-      // F_ct = mu_s F_cn (1 - remaining^(3/2)) and eta_t = c_t sqrt(6 mu_s m F_cn sqrt(remaining)
-      // / delta_t,max) (the sub-models' min/max clamps are inactive here)
-      const double remaining = 1.0 - hm / dt_max;
-      const double sqrt_remaining = std::sqrt(remaining);
-      const double f_et = c.friction * f_elastic * (1.0 - remaining * sqrt_remaining);
-      const double eta_t = c.tangential_damping *
-                           std::sqrt(6.0 * c.friction * k.meff * f_elastic * sqrt_remaining / dt_max);
-      for (int d = 0; d < 3; ++d) f_t[d] = -f_et * direction[d] - eta_t * u_t[d];
-    }
-  } else if (update_history) {
-    h[0] = h[1] = h[2] = 0.0;
-  }
+  Vec3 f_t;
+  out.sliding = tangential_force(n, u_t, f_elastic, f_normal, eta_n, sqrt_rd, delta, k.meff, mc,
+                                 options, dt, h, update_history, f_t);
 
   out.force_i = add(scale(-f_normal, n), f_t);
 
   // torques: R_c x f (tangential and off-centre normal force) and rolling friction
   // M_r = -mu_r F_cn w/|w|
   const Vec3 w_rel = k.wall ? k.omega_i : sub(k.omega_i, k.omega_j);
-  Vec3 m_roll{0.0, 0.0, 0.0};
-  if (c.rolling_friction != 0.0) {
-    const double wm = std::sqrt(dot(w_rel, w_rel));
-    if (wm != 0.0) m_roll = scale(-c.rolling_friction * f_elastic / wm, w_rel);
-  }
+  const Vec3 m_roll = rolling_torque(c, f_elastic, w_rel);
   out.torque_i = add(cross(lever_i_torque, out.force_i), m_roll);
   if (!k.wall) out.torque_j = sub(cross(lever_j_contact, scale(-1.0, out.force_i)), m_roll);
   return out;
