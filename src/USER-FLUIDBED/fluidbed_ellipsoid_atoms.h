@@ -59,6 +59,23 @@ inline void angular_velocity(const AtomVecEllipsoid::Bonus &b, double mass, doub
   MathExtra::mq_to_omega(angmom, q, moments, omega);
 }
 
+// The same with the rotation matrix R (row-major, body -> lab) of the particle already computed:
+// omega = R (R^T L / I), the operations of MathExtra::mq_to_omega.
+inline void angular_velocity(const AtomVecEllipsoid::Bonus &b, double mass, const double *angmom,
+                             const double *rot, double *omega)
+{
+  const double *s = b.shape;
+  const double moments[3] = {0.2 * mass * (s[1] * s[1] + s[2] * s[2]),
+                             0.2 * mass * (s[0] * s[0] + s[2] * s[2]),
+                             0.2 * mass * (s[0] * s[0] + s[1] * s[1])};
+  double wbody[3];
+  for (int k = 0; k < 3; k++) {
+    wbody[k] = rot[k] * angmom[0] + rot[3 + k] * angmom[1] + rot[6 + k] * angmom[2];
+    wbody[k] = moments[k] == 0.0 ? 0.0 : wbody[k] / moments[k];
+  }
+  for (int k = 0; k < 3; k++)
+    omega[k] = rot[3 * k] * wbody[0] + rot[3 * k + 1] * wbody[1] + rot[3 * k + 2] * wbody[2];
+}
 }    // namespace fluidbed_atoms
 }    // namespace LAMMPS_NS
 

@@ -196,7 +196,9 @@ void PairFluidbedHertzEllipsoid::init_style()
   neighbor->requests[irequest]->history = 1;
 
   if (fix_history == nullptr) {
-    auto cmd = fmt::format("NEIGH_HISTORY_FBHE{} all NEIGH_HISTORY {}", instance_me, kHistorySize);
+    // spheres (atom_style sphere) need no warm-start normal: the tangential displacement only
+    auto cmd = fmt::format("NEIGH_HISTORY_FBHE{} all NEIGH_HISTORY {}", instance_me,
+                           sphere_style ? kSphereHistorySize : kHistorySize);
     fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
         "NEIGH_HISTORY_FBHE_DUMMY" + std::to_string(instance_me), cmd, 1));
     fix_history->pair = this;
@@ -278,16 +280,6 @@ void PairFluidbedHertzEllipsoid::update_per_atom_kinematics()
   // spheres need only their radius (closed forms); the matrices of the others once per step
   prepared.clear();
   int *ellipsoid = atom->ellipsoid;
-  if (sphere_style) {
-    double *radius = atom->radius, **om = atom->omega;
-    for (int i = 0; i < nall; i++) {
-      prepared_index[i] = -1;
-      bounding[i] = radius[i];
-      motion[i] = 0.0;
-      for (int k = 0; k < 3; k++) omega[i][k] = om[i][k];
-    }
-    return;
-  }
   for (int i = 0; i < nall; i++) {
     prepared_index[i] = -1;
     if (ellipsoid[i] < 0) {
@@ -297,10 +289,17 @@ void PairFluidbedHertzEllipsoid::update_per_atom_kinematics()
       continue;
     }
     const AtomVecEllipsoid::Bonus &b = avec->bonus[ellipsoid[i]];
-    fluidbed_atoms::angular_velocity(b, atom->rmass[i], atom->angmom[i], omega[i]);
     const double *s = b.shape;
     bounding[i] = MAX(s[0], MAX(s[1], s[2]));
     const bool sphere = s[0] == s[1] && s[1] == s[2];
+    // one rotation matrix per particle for omega and the detection's matrices
+    double rot[9];
+    if (sphere) {
+      fluidbed_atoms::angular_velocity(b, atom->rmass[i], atom->angmom[i], omega[i]);
+    } else {
+      ct::rotation_matrix({b.quat[0], b.quat[1], b.quat[2], b.quat[3]}, rot);
+      fluidbed_atoms::angular_velocity(b, atom->rmass[i], atom->angmom[i], rot, omega[i]);
+    }
     if (rebuilt) {
       for (int k = 0; k < 3; k++) x_reference[i][k] = x[i][k];
       for (int k = 0; k < 4; k++) q_reference[i][k] = b.quat[k];
@@ -316,7 +315,7 @@ void PairFluidbedHertzEllipsoid::update_per_atom_kinematics()
     }
     if (sphere) continue;
     prepared_index[i] = static_cast<int>(prepared.size());
-    prepared.push_back(ct::prepare(fluidbed_atoms::pose(b, atom->x[i])));
+    prepared.push_back(ct::prepare(fluidbed_atoms::pose(b, atom->x[i]), rot));
   }
 }
 
@@ -325,12 +324,114 @@ void PairFluidbedHertzEllipsoid::update_per_atom_kinematics()
 void PairFluidbedHertzEllipsoid::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  update_per_atom_kinematics();
-  if (profile)
+  // atom_style sphere: radius and omega of the atoms are used as they are
+  if (!sphere_style) update_per_atom_kinematics();
+  if (sphere_style) {
+    if (profile)
+      compute_sphere_pairs<true>();
+    else
+      compute_sphere_pairs<false>();
+  } else if (profile) {
     compute_pairs<true>();
-  else
+  } else {
     compute_pairs<false>();
+  }
   if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   the pair loop of atom_style sphere (all particles spheres): the fused sphere kernel on every
+   pair within reach, the radii and omega of the atoms as they are; PROFILE times the kernel as
+   force model (the closed-form geometry is part of it)
+------------------------------------------------------------------------- */
+
+template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_sphere_pairs()
+{
+  const bool update_history = update->setupflag == 0;
+  const double dt = update->dt;
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **om = atom->omega;
+  double **torque = atom->torque;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int ntypes1 = atom->ntypes + 1;
+  const ct::ModelOptions &opts = model.options();
+
+  const int inum = list->inum;
+  int *ilist = list->ilist;
+  int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firsthistory = fix_history->firstvalue;
+
+  double contacts = 0.0, model_time = 0.0;
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point t0;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const ct::ModelConstants *constants_i = &constants[type[i] * ntypes1];
+    const double r_i = radius[i], m_i = rmass[i];
+    const double xi0 = x[i][0], xi1 = x[i][1], xi2 = x[i][2];
+    int *touch = firsttouch[i];
+    double *allhistory = firsthistory[i];
+    int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      double *history = &allhistory[kSphereHistorySize * jj];
+      const double delx = xi0 - x[j][0], dely = xi1 - x[j][1], delz = xi2 - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double reach = r_i + radius[j];
+      if (rsq >= reach * reach) {
+        if (touch[jj]) {
+          touch[jj] = 0;
+          history[0] = history[1] = history[2] = 0.0;
+        }
+        continue;
+      }
+      if (PROFILE) t0 = Clock::now();
+      if (touch[jj] == 0) history[0] = history[1] = history[2] = 0.0;  // a new contact
+      const double m_j = rmass[j];
+      ct::SpherePairForces sf;
+      const bool touching = ct::evaluate_sphere_pair(
+          {-delx, -dely, -delz}, rsq, r_i, radius[j], v[i], v[j], om[i], om[j],
+          m_i * m_j / (m_i + m_j), constants_i[type[j]], opts, dt, history, update_history, sf);
+      if (PROFILE) model_time += std::chrono::duration<double>(Clock::now() - t0).count();
+      if (!touching) {  // only at |d| = r_i + r_j in floating point
+        touch[jj] = 0;
+        continue;
+      }
+      touch[jj] = 1;
+      contacts += (newton_pair || j < nlocal) ? 1.0 : 0.5;
+      for (int k = 0; k < 3; k++) {
+        f[i][k] += sf.force_i[k];
+        torque[i][k] += sf.torque_i[k];
+      }
+      if (newton_pair || j < nlocal) {
+        for (int k = 0; k < 3; k++) {
+          f[j][k] -= sf.force_i[k];
+          torque[j][k] += sf.torque_j[k];
+        }
+      }
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, sf.force_i[0], sf.force_i[1],
+                     sf.force_i[2], delx, dely, delz);
+    }
+  }
+  counted[OUT_MODEL_TIME] += model_time;
+  pvector[OUT_CONTACTS] = contacts;
+  pvector[OUT_DETECT_TIME] = counted[OUT_DETECT_TIME];
+  pvector[OUT_MODEL_TIME] = counted[OUT_MODEL_TIME];
+  pvector[OUT_MULTISTARTS] = counted[OUT_MULTISTARTS];
+  pvector[OUT_FALLBACKS] = counted[OUT_FALLBACKS];
+  pvector[OUT_FAILURES] = counted[OUT_FAILURES];
 }
 
 /* ----------------------------------------------------------------------
@@ -387,6 +488,20 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
+#if defined(__GNUC__)
+      if (jj + 2 < jnum) {
+        // the next neighbours' data come from scattered atoms: prefetch them (latency-bound loop)
+        const int jn = jlist[jj + 2] & NEIGHMASK;
+        __builtin_prefetch(x[jn]);
+        __builtin_prefetch(v[jn]);
+        __builtin_prefetch(omega[jn]);
+        const int pn = prepared_index[jn];
+        if (pn >= 0) {
+          __builtin_prefetch(&prepared[pn]);
+          __builtin_prefetch(reinterpret_cast<const char *>(&prepared[pn]) + 64);
+        }
+      }
+#endif
       double *history = &allhistory[kHistorySize * jj];
       const double delx = x_i[0] - x[j][0], dely = x_i[1] - x[j][1], delz = x_i[2] - x[j][2];
       const double rsq = delx * delx + dely * dely + delz * delz;

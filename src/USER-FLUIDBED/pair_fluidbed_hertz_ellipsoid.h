@@ -39,6 +39,8 @@ class PairFluidbedHertzEllipsoid : public Pair {
 
   // history per neighbour: tangential displacement (3) and the last common normal (3, warm start)
   static constexpr int kHistorySize = fluidbed::contact::kTangentialHistorySize + 3;
+  // atom_style sphere: the tangential displacement only
+  static constexpr int kSphereHistorySize = fluidbed::contact::kTangentialHistorySize;
   // pvector: contacts now, multi-starts, fallbacks, failures (cumulative since the pair was defined),
   // and with "profile yes" the CPU seconds spent in contact detection and in the force model
   enum { OUT_CONTACTS, OUT_MULTISTARTS, OUT_FALLBACKS, OUT_FAILURES, OUT_DETECT_TIME, OUT_MODEL_TIME, NOUT };
@@ -74,6 +76,7 @@ class PairFluidbedHertzEllipsoid : public Pair {
   fluidbed::contact::InteractionCoefficients &coeff_of(int i, int j);
   void update_per_atom_kinematics();
   template <bool PROFILE> void compute_pairs();
+  template <bool PROFILE> void compute_sphere_pairs();
 };
 
 }    // namespace LAMMPS_NS

@@ -9,6 +9,8 @@ parallel consistency, and physical sanity.
   run with the half-step velocity but in the setup of a run with the full-step one, so any
   velocity-dependent force makes restarts differ at the level of dt (as for pair granular).
 * With --np 2 the same run on 1 rank agrees (atoms migrate between ranks during the fall).
+* The same restart and 1-vs-2-rank comparisons for the sphere-only mode (atom_style sphere +
+  fix nve/sphere; its pair history is the tangential displacement only), in.sphere_bed.
 * Physics: momentum bookkeeping of the walls (the floor's load after the particles come to rest
   approaches the weight), contacts form, no detection failures, particles stay inside the box.
 """
@@ -22,6 +24,7 @@ from fluidbed_testlib import Checks, deck_args, read_dump, read_thermo, run_lmp 
 args = deck_args(__doc__)
 checks = Checks("contact_ellipsoids.np%d" % args.np)
 deck = open(os.path.join(os.path.dirname(__file__), "in.bed")).read()
+sphere_deck = open(os.path.join(os.path.dirname(__file__), "in.sphere_bed")).read()
 half = 4000
 
 
@@ -29,8 +32,8 @@ ELASTIC = {"cn": 0, "ct": 0, "mur": 0}
 FULL = {"cn": 0.2, "ct": 0.2, "mur": 2e-6}
 
 
-def run(mode, coeffs, tag="", np=None):
-    text = deck.replace("dump.${mode}", "dump.%s${mode}" % tag).replace("restart.half", "restart.%shalf" % tag)
+def run(mode, coeffs, tag="", np=None, source=None):
+    text = (source or deck).replace("dump.${mode}", "dump.%s${mode}" % tag).replace("restart.half", "restart.%shalf" % tag)
     v = dict(coeffs, mode=mode, half=half)
     return run_lmp(args, text, "in.%s%s" % (tag, mode), variables=v, np=np)
 
@@ -43,9 +46,9 @@ b = read_dump(os.path.join(args.workdir, "dump.second"))[-1]["atoms"]
 checks.true(len(a) == len(b) == 96, "96 atoms in both (%d, %d)" % (len(a), len(b)))
 
 
-def compare(p, q, what, tol):
+def compare(p, q, what, tol, spin="angmom"):
     groups = {"position": ("x", "y", "z"), "velocity": ("vx", "vy", "vz"),
-              "force": ("fx", "fy", "fz"), "angmom": ("angmomx", "angmomy", "angmomz")}
+              "force": ("fx", "fy", "fz"), spin: (spin + "x", spin + "y", spin + "z")}
     for g, cols in groups.items():
         s = max(max(abs(x[c]) for c in cols) for x in p.values())
         worst = max(abs(p[i][c] - q[i][c]) / s for i in p for c in cols)
@@ -75,4 +78,21 @@ if args.np > 1:
     compare(a, s, "np%d vs np1" % args.np, 1e-6)
     ts = read_thermo(serial.log)[-1]
     checks.close(ts["c_cp[1]"][-1], th["c_cp[1]"][-1], "contacts at the end, np1 vs np%d" % args.np, rtol=0, atol=0)
+
+# sphere-only mode: restart with the 3-value pair history, and 1 vs 2 ranks
+run("straight", ELASTIC, tag="sph", source=sphere_deck)
+run("first", ELASTIC, tag="sph", source=sphere_deck)
+run("second", ELASTIC, tag="sph", source=sphere_deck)
+a = read_dump(os.path.join(args.workdir, "dump.sphstraight"))[-1]["atoms"]
+b = read_dump(os.path.join(args.workdir, "dump.sphsecond"))[-1]["atoms"]
+checks.true(len(a) == len(b) == 96, "spheres: 96 atoms in both (%d, %d)" % (len(a), len(b)))
+compare(a, b, "spheres restart", 1e-8, spin="omega")
+sph = run("straight", FULL, tag="sphfull", source=sphere_deck)
+th = read_thermo(sph.log)[-1]
+checks.true(max(th["c_cp[1]"]) >= 8, "spheres: contacts form (max %g)" % max(th["c_cp[1]"]))
+if args.np > 1:
+    a = read_dump(os.path.join(args.workdir, "dump.sphfullstraight"))[-1]["atoms"]
+    run("straight", FULL, tag="sphserial", np=1, source=sphere_deck)
+    s = read_dump(os.path.join(args.workdir, "dump.sphserialstraight"))[-1]["atoms"]
+    compare(a, s, "spheres np%d vs np1" % args.np, 1e-6, spin="omega")
 sys.exit(checks.report())

@@ -26,20 +26,6 @@ inline Vec3 sym_mul(const double *m, const Vec3 &v) {
           m[4] * v[0] + m[5] * v[1] + m[2] * v[2]};
 }
 
-// Rotation matrix (body -> lab, row-major) of the unit quaternion (w, x, y, z).
-void rotation_matrix(const Quat &q, double *r) {
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  r[0] = w * w + x * x - y * y - z * z;
-  r[1] = 2.0 * (x * y - w * z);
-  r[2] = 2.0 * (x * z + w * y);
-  r[3] = 2.0 * (x * y + w * z);
-  r[4] = w * w - x * x + y * y - z * z;
-  r[5] = 2.0 * (y * z - w * x);
-  r[6] = 2.0 * (x * z - w * y);
-  r[7] = 2.0 * (y * z + w * x);
-  r[8] = w * w - x * x - y * y + z * z;
-}
-
 // packed R diag(s) R^T
 void rotate_diagonal(const double *r, const double *s, double *m) {
   auto entry = [&](int i, int j) {
@@ -335,7 +321,26 @@ inline void touching_geometry(const PreparedEllipsoid &pa, const PreparedEllipso
 
 }  // namespace
 
+void rotation_matrix(const Quat &q, double *r) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  r[0] = w * w + x * x - y * y - z * z;
+  r[1] = 2.0 * (x * y - w * z);
+  r[2] = 2.0 * (x * z + w * y);
+  r[3] = 2.0 * (x * y + w * z);
+  r[4] = w * w - x * x + y * y - z * z;
+  r[5] = 2.0 * (y * z - w * x);
+  r[6] = 2.0 * (x * z - w * y);
+  r[7] = 2.0 * (y * z + w * x);
+  r[8] = w * w - x * x - y * y + z * z;
+}
+
 PreparedEllipsoid prepare(const EllipsoidPose &p) {
+  double rot[9];
+  if (!semi_axes_equal(p.semi)) rotation_matrix(p.quat, rot);
+  return prepare(p, rot);
+}
+
+PreparedEllipsoid prepare(const EllipsoidPose &p, const double *rot) {
   PreparedEllipsoid out;
   out.centre = p.centre;
   out.sphere = semi_axes_equal(p.semi);
@@ -351,8 +356,6 @@ PreparedEllipsoid prepare(const EllipsoidPose &p) {
     return out;
   }
   out.quat = p.quat;
-  double rot[9];
-  rotation_matrix(p.quat, rot);
   const double a2[3] = {p.semi[0] * p.semi[0], p.semi[1] * p.semi[1], p.semi[2] * p.semi[2]};
   const double inv_a2[3] = {1.0 / a2[0], 1.0 / a2[1], 1.0 / a2[2]};
   rotate_diagonal(rot, a2, out.shape);

@@ -83,6 +83,11 @@ struct alignas(64) PreparedEllipsoid {
   bool sphere = false;  // all semi-axes equal: closed forms
 };
 PreparedEllipsoid prepare(const EllipsoidPose &pose);
+// The same with the rotation matrix of pose.quat given (rotation_matrix; unused for a sphere).
+PreparedEllipsoid prepare(const EllipsoidPose &pose, const double *rotation);
+// Rotation matrix (body -> lab, row-major r[3 i + j]) of the unit quaternion (w, x, y, z), with
+// the expressions of LAMMPS' MathExtra::quat_to_mat (the same bits).
+void rotation_matrix(const Quat &q, double *r);
 
 // Closed form for two spheres (radii ra, rb): normal along the centre line, delta = ra + rb - |d|,
 // surface points c_A + ra n and c_B - rb n, contact point their midpoint, R* = ra rb / (ra + rb).
