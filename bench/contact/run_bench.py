@@ -8,8 +8,8 @@ machine distort them less. Input: the packed beds written by examples/poured-pac
 replicated bed first jumps and falls back (contacts 26k -> 6k -> 21k within 3000 steps), so it is
 settled again before timing: --relax steps with viscous damping (tau = 2 ms) and twice as many
 without, by our styles; the settled beds are kept in bench/contact/output/ for later runs (delete
-them after changing the poured beds). Each variant runs STEPS steps on one MPI rank; the best of REPEAT runs is
-kept. Printed: steps/s of every variant and the ratios that count:
+them after changing the poured beds). Each variant runs STEPS steps on one MPI rank; the repeats go round all
+variants (a drifting machine load then affects all alike) and the best of REPEAT runs is kept. Printed: steps/s of every variant and the ratios that count:
 
   * our style on spheres vs LAMMPS gran/hertz/history (and pair granular hertz/material + mindlin,
     the model ours reproduces) on the same spheres (atom_style sphere) - target <= 1.3x the time;
@@ -193,23 +193,33 @@ def main():
     work = tempfile.mkdtemp(prefix="bench-contact-")
     results = {}
 
+    variants = []  # (name, config, data file), timed round-robin
+    times = {}
+
     def best(name, cfg, data):
-        times = []
+        variants.append((name, cfg, data))
+
+    def time_all():
+        # the repeats go round the variants, so that a change of the machine's load during the
+        # benchmark affects all of them alike; the best run of each is kept
         for r in range(a.repeat):
-            deck = COMMON.format(data=data, steps=a.steps, **cfg)
-            times.append(run(a.lmp, deck, work, "%s.%d" % (re.sub(r"[^A-Za-z0-9.]+", "_", name), r)))
-        results[name] = min(times, key=lambda t: t[0])
-        loop, steps, atoms, last, sections = results[name]
-        extra = ""
-        if name.startswith("ours"):
-            contacts, t_detect, t_model = float(last[3]), float(last[4]), float(last[5])
-            extra = "contacts %6d" % contacts
-            if name.endswith("profiled"):
-                # the timers accumulate over run 0 and the timed run; run 0 is one force evaluation
-                f = steps / (steps + 1) / sections["wall"]  # the timers measure wall time
-                extra += "  detection %.2f, force model %.2f of the loop" % (t_detect * f, t_model * f)
-        print("%-22s atoms %6d  %8.1f steps/CPU-s  pair %.3f s  fixes %.3f s  %s"
-              % (name, atoms, steps / loop, sections.get("Pair", 0), sections.get("Modify", 0), extra), flush=True)
+            for name, cfg, data in variants:
+                deck = COMMON.format(data=data, steps=a.steps, **cfg)
+                times.setdefault(name, []).append(
+                    run(a.lmp, deck, work, "%s.%d" % (re.sub(r"[^A-Za-z0-9.]+", "_", name), r)))
+        for name, cfg, data in variants:
+            results[name] = min(times[name], key=lambda t: t[0])
+            loop, steps, atoms, last, sections = results[name]
+            extra = ""
+            if name.startswith("ours"):
+                contacts, t_detect, t_model = float(last[3]), float(last[4]), float(last[5])
+                extra = "contacts %6d" % contacts
+                if name.endswith("profiled"):
+                    # the timers accumulate over run 0 and the timed run; run 0 is one force evaluation
+                    f = steps / (steps + 1) / sections["wall"]  # the timers measure wall time
+                    extra += "  detection %.2f, force model %.2f of the loop" % (t_detect * f, t_model * f)
+            print("%-22s atoms %6d  %8.1f steps/CPU-s  pair %.3f s  fixes %.3f s  %s"
+                  % (name, atoms, steps / loop, sections.get("Pair", 0), sections.get("Modify", 0), extra), flush=True)
 
     beds = {}
     for ar in ("1.0", "0.5", "2.0"):
@@ -229,6 +239,7 @@ def main():
     best("ours AR 0.5 profiled", OURS_PROFILED, beds["0.5"])
     best("ours AR 2", OURS, beds["2.0"])
     best("ours AR 2 profiled", OURS_PROFILED, beds["2.0"])
+    time_all()
 
     t = {k: v[0] / v[1] for k, v in results.items()}
     pair = {k: v[4].get("Pair", 0) / v[1] for k, v in results.items()}
@@ -243,6 +254,14 @@ def main():
           % (pair["ours AR 1 sphere style"] / pair["gran/hertz/history"]))
     print("time per step, ours AR 0.5 / ours spheres        : %.2f  (target <= 3)" % (t["ours AR 0.5"] / t["ours AR 1"]))
     print("time per step, ours AR 2   / ours spheres        : %.2f  (target <= 3)" % (t["ours AR 2"] / t["ours AR 1"]))
+    # the settled spheroid beds have more contacts per particle than the spheres: per contact too
+    contacts = {k: float(v[3][3]) for k, v in results.items() if k.startswith("ours") and len(v[3]) > 3}
+    for ar in ("0.5", "2"):
+        k = "ours AR %s" % ar
+        print("time per contact, ours AR %-3s / ours spheres     : %.2f  (contacts %d vs %d)"
+              % (ar, (t[k] / contacts[k]) / (t["ours AR 1"] / contacts["ours AR 1"]), contacts[k], contacts["ours AR 1"]))
+        print("time per step, ours AR %-3s / ours spheres (atom_style sphere): %.2f"
+              % (ar, t[k] / t["ours AR 1 sphere style"]))
     print("(work files in %s)" % work)
 
 

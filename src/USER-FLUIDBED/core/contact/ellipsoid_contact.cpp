@@ -11,6 +11,14 @@ namespace contact {
 
 namespace {
 
+// the search's pieces inlined into detect_into (the compiler keeps them out of line otherwise,
+// passing the evaluation structs through memory; they run once or twice per contact and step)
+#if defined(__GNUC__)
+#define DETECT_INLINE inline __attribute__((always_inline))
+#else
+#define DETECT_INLINE inline
+#endif
+
 // ---- small fixed-size algebra on plain arrays (the search runs per near pair and step) ----------
 inline double dot3(const Vec3 &a, const Vec3 &b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 inline Vec3 cross3(const Vec3 &a, const Vec3 &b) {
@@ -118,7 +126,7 @@ struct StepResult {
   double gt2 = 0.0, step2 = 0.0;
   bool converged = false, newton_step = false;
 };
-inline void iteration_step(const OverlapFunction &fn, const Evaluation &e, const Vec3 &n,
+DETECT_INLINE void iteration_step(const OverlapFunction &fn, const Evaluation &e, const Vec3 &n,
                            double scale, double tol2, StepResult &s) {
   const double gn = dot3(e.g, n);
   s.gt = Vec3{e.g[0] - gn * n[0], e.g[1] - gn * n[1], e.g[2] - gn * n[2]};
@@ -204,7 +212,7 @@ inline void evaluate_iterate(const OverlapFunction &fn, Vec3 &n, bool &unit, Eva
   fn.evaluate(n, e);
 }
 
-SearchResult newton_on_sphere(const OverlapFunction &fn, const Vec3 &start, double scale,
+DETECT_INLINE SearchResult newton_on_sphere(const OverlapFunction &fn, const Vec3 &start, double scale,
                               const DetectionSettings &settings) {
   SearchResult r;
   Vec3 n = start_direction(start);
