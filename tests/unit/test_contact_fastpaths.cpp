@@ -227,6 +227,46 @@ TEST(ContactFastPaths, FusedSphereKernelMatchesGeometryPlusModel) {
   EXPECT_GT(rolling, 1000);
 }
 
+// The rotation of the tangential history into the tangent plane (langston law: always, the length
+// factor as one square root) against a reference written here: the projection h - (h.n) n
+// rescaled to |h| with two square roots, for normal parts from 1e-7 to 0.9 of |h|.
+TEST(ContactFastPaths, TangentPlaneRotationKeepsLengthAndDirection) {
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  int small = 0, large = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const ct::Vec3 n = random_unit(rng);
+    ct::Vec3 t = random_unit(rng);
+    const double tn = t[0] * n[0] + t[1] * n[1] + t[2] * n[2];
+    for (int k = 0; k < 3; ++k) t[k] -= tn * n[k];  // tangent
+    const double tl = norm3(t);
+    for (int k = 0; k < 3; ++k) t[k] /= tl;
+    const double frac = std::pow(10.0, -7.0 + 6.95 * uni(rng));  // normal part / |h|
+    const double mag = 1e-6 * (0.1 + uni(rng));
+    double h[3];
+    for (int k = 0; k < 3; ++k)
+      h[k] = mag * (std::sqrt(1.0 - frac * frac) * t[k] + frac * n[k]);
+    const double r = frac * frac;
+    (r < 1e-4 ? small : large)++;
+    // reference
+    const double along = h[0] * n[0] + h[1] * n[1] + h[2] * n[2];
+    const double before = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+    ct::Vec3 ref{h[0] - along * n[0], h[1] - along * n[1], h[2] - along * n[2]};
+    const double after = norm3(ref);
+    for (int k = 0; k < 3; ++k) ref[k] *= before / after;
+    ct::detail::rotate_into_tangent_plane(h, n);
+    const ct::Vec3 got{h[0], h[1], h[2]};
+    EXPECT_LE(rel_diff(got, ref, 0.0), 1e-15) << "trial " << trial << " r " << r;
+    EXPECT_NEAR(norm3(got), before, 1e-15 * before) << "trial " << trial;
+  }
+  EXPECT_GT(small, 5000);
+  EXPECT_GT(large, 5000);
+  // zero history stays zero
+  double zero[3] = {0.0, 0.0, 0.0};
+  ct::detail::rotate_into_tangent_plane(zero, ct::Vec3{0.0, 0.0, 1.0});
+  EXPECT_EQ(zero[0] + zero[1] + zero[2], 0.0);
+}
+
 // The same with the general search started off the centre line (1e-4 rad): the Newton search
 // itself converges to the closed form (within its gradient tolerance, 1e-10 of the radius).
 TEST(ContactFastPaths, SpherePathMatchesNewtonFromPerturbedStart) {
