@@ -14,7 +14,8 @@ variants (a drifting machine load then affects all alike) and the best of REPEAT
   * our style on spheres vs LAMMPS gran/hertz/history (and pair granular hertz/material + mindlin,
     the model ours reproduces) on the same spheres (atom_style sphere) - target <= 1.3x the time;
     ours both as atom_style ellipsoid + nve/asphere and in its sphere-only mode (atom_style sphere +
-    nve/sphere, the same integrator as LAMMPS' styles);
+    nve/sphere, the same integrator as LAMMPS' styles), the latter also with LAMMPS' tangential
+    law (tangential mindlin) instead of the thesis' Langston law;
   * our style on spheroids AR 0.5 and 2 vs on spheres - target <= 3x the time;
   * the fraction of the loop time spent in contact detection (separate runs with pair_style ...
     profile yes; the timers themselves add to the loop time, so the fraction is approximate).
@@ -58,6 +59,12 @@ compute cp all pair fluidbed/hertz/ellipsoid""",
 # the sphere-only mode of the same styles: atom_style sphere, fix nve/sphere (as LAMMPS' own styles)
 OURS_SPHERE = dict(OURS, style_lines="atom_style sphere",
                    model_lines=OURS["model_lines"].replace("nve/asphere", "nve/sphere"))
+# the sphere-only mode with LAMMPS' tangential law (tangential mindlin: a linear spring
+# k_t ~ sqrt(R* delta), as gran/hertz/history's and pair granular's) instead of the thesis' Langston
+# law: the like-for-like model of the LAMMPS styles
+OURS_SPHERE_MINDLIN = dict(OURS_SPHERE, model_lines=OURS_SPHERE["model_lines"]
+                           .replace("profile no", "profile no tangential mindlin")
+                           .replace("fluidbed/wall/ellipsoid E", "fluidbed/wall/ellipsoid tangential mindlin E"))
 # the same with timers around detection and force model (the timers add overhead: separate runs)
 OURS_PROFILED = dict(OURS, model_lines=OURS["model_lines"].replace("profile no", "profile yes"))
 # gran/hertz/history: kn = 4/3 E* (same elastic Hertz force), kt = 2/7 kn, damping for timing only
@@ -233,6 +240,7 @@ def main():
     best("ours AR 1", OURS, spheres)
     best("ours AR 1 profiled", OURS_PROFILED, spheres)
     best("ours AR 1 sphere style", OURS_SPHERE, sphere_file)
+    best("ours AR 1 sphere mindlin", OURS_SPHERE_MINDLIN, sphere_file)
     best("gran/hertz/history", GRAN_HERTZ, sphere_file)
     best("granular (mindlin)", GRANULAR, sphere_file)
     best("ours AR 0.5", OURS, beds["0.5"])
@@ -252,6 +260,10 @@ def main():
           % (t["ours AR 1 sphere style"] / t["gran/hertz/history"]))
     print("pair section only, ours spheres (atom_style sphere) / gran/hertz/history       : %.2f"
           % (pair["ours AR 1 sphere style"] / pair["gran/hertz/history"]))
+    print("time per step, ours spheres (atom_style sphere, tangential mindlin) / gran/hertz/history : %.2f"
+          % (t["ours AR 1 sphere mindlin"] / t["gran/hertz/history"]))
+    print("time per step, ours spheres (atom_style sphere) / granular mindlin   : %.2f"
+          % (t["ours AR 1 sphere style"] / t["granular (mindlin)"]))
     print("time per step, ours AR 0.5 / ours spheres        : %.2f  (target <= 3)" % (t["ours AR 0.5"] / t["ours AR 1"]))
     print("time per step, ours AR 2   / ours spheres        : %.2f  (target <= 3)" % (t["ours AR 2"] / t["ours AR 1"]))
     # the settled spheroid beds have more contacts per particle than the spheres: per contact too
