@@ -171,13 +171,16 @@ FLUIDBED_ALWAYS_INLINE bool tangential_force(const Vec3 &n, const Vec3 &u_t, dou
       for (int d = 0; d < 3; ++d) h[d] += u_t[d] * dt;
     }
     for (int d = 0; d < 3; ++d) f_t[d] = -k_t * h[d] - eta_t * u_t[d];
-    const double ft = std::sqrt(dot(f_t, f_t));
-    if (ft > coulomb) {
-      const double hm = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-      if (hm != 0.0) {
+    const double ft2 = dot(f_t, f_t);
+    if (ft2 > coulomb * coulomb) {  // |f_t| > mu |F_n| (no square root while sticking)
+      const double hm2 = h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
+      if (hm2 != 0.0) {
         // as LAMMPS, the displacement is reset to the Coulomb limit even when not advancing
-        for (int d = 0; d < 3; ++d) h[d] = -(coulomb * f_t[d] / ft + eta_t * u_t[d]) / k_t;
-        f_t = scale(coulomb / ft, f_t);
+        const double ratio = coulomb / std::sqrt(ft2), inv_kt = 1.0 / k_t;
+        for (int d = 0; d < 3; ++d) {
+          f_t[d] *= ratio;
+          h[d] = -(f_t[d] + eta_t * u_t[d]) * inv_kt;
+        }
       } else {
         f_t = {0.0, 0.0, 0.0};
       }
