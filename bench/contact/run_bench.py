@@ -254,7 +254,7 @@ def main():
     print()
     print("pair section only, ours spheres / gran/hertz/history : %.2f" % (pair["ours AR 1"] / pair["gran/hertz/history"]))
     print("pair section only, ours spheres / granular mindlin   : %.2f" % (pair["ours AR 1"] / pair["granular (mindlin)"]))
-    print("time per step, ours spheres / gran/hertz/history : %.2f  (target <= 1.3)" % (t["ours AR 1"] / t["gran/hertz/history"]))
+    print("time per step, ours spheres (atom_style ellipsoid) / gran/hertz/history : %.2f" % (t["ours AR 1"] / t["gran/hertz/history"]))
     print("time per step, ours spheres / granular mindlin   : %.2f" % (t["ours AR 1"] / t["granular (mindlin)"]))
     print("time per step, ours spheres (atom_style sphere, nve/sphere) / gran/hertz/history : %.2f  (target <= 1.3)"
           % (t["ours AR 1 sphere style"] / t["gran/hertz/history"]))
