@@ -410,28 +410,11 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_sphere_pairs()
       }
       touch[jj] = 1;
       contacts += (newton_pair || j < nlocal) ? 1.0 : 0.5;
-      for (int k = 0; k < 3; k++) {
-        f[i][k] += sf.force_i[k];
-        torque[i][k] += sf.torque_i[k];
-      }
-      if (newton_pair || j < nlocal) {
-        for (int k = 0; k < 3; k++) {
-          f[j][k] -= sf.force_i[k];
-          torque[j][k] += sf.torque_j[k];
-        }
-      }
-      if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, sf.force_i[0], sf.force_i[1],
-                     sf.force_i[2], delx, dely, delz);
+      apply_contact(f, torque, i, j, sf.force_i, sf.torque_i, sf.torque_j, delx, dely, delz);
     }
   }
   counted[OUT_MODEL_TIME] += model_time;
-  pvector[OUT_CONTACTS] = contacts;
-  pvector[OUT_DETECT_TIME] = counted[OUT_DETECT_TIME];
-  pvector[OUT_MODEL_TIME] = counted[OUT_MODEL_TIME];
-  pvector[OUT_MULTISTARTS] = counted[OUT_MULTISTARTS];
-  pvector[OUT_FALLBACKS] = counted[OUT_FALLBACKS];
-  pvector[OUT_FAILURES] = counted[OUT_FAILURES];
+  publish_outputs(contacts);
 }
 
 /* ----------------------------------------------------------------------
@@ -539,19 +522,7 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
         }
         touch[jj] = 1;
         contacts += share;
-        for (int k = 0; k < 3; k++) {
-          f[i][k] += sf.force_i[k];
-          torque[i][k] += sf.torque_i[k];
-        }
-        if (newton_pair || j < nlocal) {
-          for (int k = 0; k < 3; k++) {
-            f[j][k] -= sf.force_i[k];
-            torque[j][k] += sf.torque_j[k];
-          }
-        }
-        if (evflag)
-          ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, sf.force_i[0], sf.force_i[1],
-                       sf.force_i[2], delx, dely, delz);
+        apply_contact(f, torque, i, j, sf.force_i, sf.torque_i, sf.torque_j, delx, dely, delz);
         continue;
       } else {
         // conservative advancement of a pair apart: history[0] holds the margin M = g - mu_i - mu_j
@@ -625,19 +596,7 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
       if (PROFILE) weighted[OUT_MODEL_TIME] += seconds(t0, Clock::now());
       for (int k = 0; k < 3; k++) history[3 + k] = g.normal[k];
 
-      for (int k = 0; k < 3; k++) {
-        f[i][k] += out.force_i[k];
-        torque[i][k] += out.torque_i[k];
-      }
-      if (newton_pair || j < nlocal) {
-        for (int k = 0; k < 3; k++) {
-          f[j][k] -= out.force_i[k];
-          torque[j][k] += out.torque_j[k];
-        }
-      }
-      if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, out.force_i[0], out.force_i[1],
-                     out.force_i[2], delx, dely, delz);
+      apply_contact(f, torque, i, j, out.force_i, out.torque_i, out.torque_j, delx, dely, delz);
     }
   }
 
@@ -646,6 +605,39 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
   counted[OUT_FAILURES] += weighted[OUT_FAILURES];
   counted[OUT_DETECT_TIME] += weighted[OUT_DETECT_TIME];
   counted[OUT_MODEL_TIME] += weighted[OUT_MODEL_TIME];
+  publish_outputs(contacts);
+}
+
+/* ----------------------------------------------------------------------
+   the forces and torques of one contact on i and (owned, or newton on) j, and the virial
+------------------------------------------------------------------------- */
+
+inline void PairFluidbedHertzEllipsoid::apply_contact(double **f, double **torque, int i, int j,
+                                                      const ct::Vec3 &force_i,
+                                                      const ct::Vec3 &torque_i,
+                                                      const ct::Vec3 &torque_j, double delx,
+                                                      double dely, double delz)
+{
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  for (int k = 0; k < 3; k++) {
+    f[i][k] += force_i[k];
+    torque[i][k] += torque_i[k];
+  }
+  if (newton_pair || j < nlocal) {
+    for (int k = 0; k < 3; k++) {
+      f[j][k] -= force_i[k];
+      torque[j][k] += torque_j[k];
+    }
+  }
+  if (evflag)
+    ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, force_i[0], force_i[1], force_i[2], delx,
+                 dely, delz);
+}
+
+// pvector: the contacts of this step and the cumulative counters
+void PairFluidbedHertzEllipsoid::publish_outputs(double contacts)
+{
   pvector[OUT_CONTACTS] = contacts;
   pvector[OUT_DETECT_TIME] = counted[OUT_DETECT_TIME];
   pvector[OUT_MODEL_TIME] = counted[OUT_MODEL_TIME];

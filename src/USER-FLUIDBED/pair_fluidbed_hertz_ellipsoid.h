@@ -77,6 +77,10 @@ class PairFluidbedHertzEllipsoid : public Pair {
   void update_per_atom_kinematics();
   template <bool PROFILE> void compute_pairs();
   template <bool PROFILE> void compute_sphere_pairs();
+  void apply_contact(double **f, double **torque, int i, int j, const fluidbed::contact::Vec3 &force_i,
+                     const fluidbed::contact::Vec3 &torque_i, const fluidbed::contact::Vec3 &torque_j,
+                     double delx, double dely, double delz);
+  void publish_outputs(double contacts);
 };
 
 }    // namespace LAMMPS_NS

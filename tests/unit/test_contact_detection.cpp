@@ -148,6 +148,38 @@ RefResult brute_force_depth(const RefEllipsoid &A, const RefEllipsoid &B) {
 
 V as_v(const ct::Vec3 &a) { return {a[0], a[1], a[2]}; }
 
+// The random spheroid pair of one trial: aspect ratios ars[trial % 6] and ars[(trial / 6) % 6],
+// equivalent radii 0.5-1, random orientations (axis-angle), and B placed along a random unit u at
+// the fraction frac_lo + frac_span * U(0, 1) of the centre distance at which the support
+// functions along u meet (< 1: overlapping along u; >= 1: apart along u).
+struct RandomPair {
+  RefEllipsoid A, B;
+  V ka, kb;
+  double ta, tb;
+  double reach;  // that centre distance along u
+  ct::EllipsoidPose pose_a() const { return pose_of(A, ka, ta); }
+  ct::EllipsoidPose pose_b() const { return pose_of(B, kb, tb); }
+};
+RandomPair random_spheroid_pair(std::mt19937 &rng, const double *ars, int trial, double frac_lo,
+                                double frac_span) {
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  const double ar_a = ars[trial % 6], ar_b = ars[(trial / 6) % 6];
+  const double ra = 0.5 + 0.5 * uni(rng), rb = 0.5 + 0.5 * uni(rng);
+  auto rand_axis = [&]() { return V{uni(rng) - 0.5, uni(rng) - 0.5, uni(rng) - 0.5}; };
+  RandomPair p;
+  p.ka = rand_axis();
+  p.kb = rand_axis();
+  p.ta = 2 * kPi * uni(rng);
+  p.tb = 2 * kPi * uni(rng);
+  const V u = unit(rand_axis());
+  p.A = make_ref({0.1, -0.2, 0.3}, ra, ra, ar_a * ra, p.ka, p.ta);
+  p.B = make_ref({0, 0, 0}, rb, rb, ar_b * rb, p.kb, p.tb);
+  p.reach = p.A.support(u) - dotp(u, p.A.c) + p.B.support(-1.0 * u);
+  const double frac = frac_lo + frac_span * uni(rng);
+  p.B.c = p.A.c + (frac * p.reach) * u;
+  return p;
+}
+
 }  // namespace
 
 // Random oblate and prolate spheroids (AR 0.25 - 5), random orientations, centre distances from
@@ -160,23 +192,12 @@ TEST(ContactDetection, RandomSpheroidPairsMatchBruteForce)
   int touching = 0, separated = 0;
   const double ars[] = {0.25, 0.5, 2.0, 5.0, 0.4, 3.0};
   for (int trial = 0; trial < 48; ++trial) {
-    const double ar_a = ars[trial % 6], ar_b = ars[(trial / 6) % 6];
-    const double ra = 0.5 + 0.5 * uni(rng), rb = 0.5 + 0.5 * uni(rng);
-    auto rand_axis = [&]() {
-      return V{uni(rng) - 0.5, uni(rng) - 0.5, uni(rng) - 0.5};
-    };
-    const V ka = rand_axis(), kb = rand_axis();
-    const double ta = 2 * kPi * uni(rng), tb = 2 * kPi * uni(rng);
-    const V u = unit(rand_axis());
-    RefEllipsoid A = make_ref({0.1, -0.2, 0.3}, ra, ra, ar_a * ra, ka, ta);
-    RefEllipsoid B = make_ref({0, 0, 0}, rb, rb, ar_b * rb, kb, tb);
-    // along u the support distances add up to reach; place B at a fraction of it
-    const double reach = A.support(u) - dotp(u, A.c) + B.support(-1.0 * u);
-    const double frac = 0.70 + 0.31 * uni(rng);
-    B.c = A.c + (frac * reach) * u;
+    // along u the support distances add up to reach; B at 0.70-1.01 of it
+    const RandomPair pair = random_spheroid_pair(rng, ars, trial, 0.70, 0.31);
+    const RefEllipsoid &A = pair.A, &B = pair.B;
 
     const RefResult ref = brute_force_depth(A, B);
-    const ct::ContactGeometry g = detector.detect(pose_of(A, ka, ta), pose_of(B, kb, tb));
+    const ct::ContactGeometry g = detector.detect(pair.pose_a(), pair.pose_b());
     const double amin = std::min({A.a[0], A.a[1], A.a[2], B.a[0], B.a[1], B.a[2]});
     if (ref.depth <= 0.0) {
       EXPECT_FALSE(g.touching) << "trial " << trial << " ref depth " << ref.depth;
@@ -214,18 +235,11 @@ TEST(ContactDetection, SeparatedPairsReturnNearlyTheLargestGap)
   const double ars[] = {0.25, 0.5, 2.0, 5.0, 1.0, 3.0};
   std::vector<double> ratios;
   for (int trial = 0; trial < 60; ++trial) {
-    const double ar_a = ars[trial % 6], ar_b = ars[(trial / 6) % 6];
-    const double ra = 0.5 + 0.5 * uni(rng), rb = 0.5 + 0.5 * uni(rng);
-    auto rand_axis = [&]() { return V{uni(rng) - 0.5, uni(rng) - 0.5, uni(rng) - 0.5}; };
-    const V ka = rand_axis(), kb = rand_axis();
-    const double ta = 2 * kPi * uni(rng), tb = 2 * kPi * uni(rng);
-    const V u = unit(rand_axis());
-    RefEllipsoid A = make_ref({0.1, -0.2, 0.3}, ra, ra, ar_a * ra, ka, ta);
-    RefEllipsoid B = make_ref({0, 0, 0}, rb, rb, ar_b * rb, kb, tb);
-    const double reach = A.support(u) - dotp(u, A.c) + B.support(-1.0 * u);
-    B.c = A.c + ((1.0 + 0.2 * uni(rng)) * reach) * u;  // apart along u at least
-    const ct::EllipsoidPose pa = pose_of(A, ka, ta), pb = pose_of(B, kb, tb);
-    const double bound = std::max({ra, ar_a * ra}) + std::max({rb, ar_b * rb});
+    const RandomPair pair = random_spheroid_pair(rng, ars, trial, 1.0, 0.2);  // apart along u at least
+    const RefEllipsoid &A = pair.A, &B = pair.B;
+    const double reach = pair.reach;
+    const ct::EllipsoidPose pa = pair.pose_a(), pb = pair.pose_b();
+    const double bound = *std::max_element(A.a, A.a + 3) + *std::max_element(B.a, B.a + 3);
     if (len(B.c - A.c) >= bound) continue;  // the bounding-sphere test alone decides
     const ct::ContactGeometry g = detector.detect(pa, pb);
     ASSERT_FALSE(g.touching) << "trial " << trial;
@@ -258,20 +272,12 @@ TEST(ContactDetection, LinearizedFinalStepMatchesFullEvaluation)
   const double ars[] = {0.25, 0.5, 2.0, 5.0, 1.0, 3.0};
   int tested = 0, one_step = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    const double ar_a = ars[trial % 6], ar_b = ars[(trial / 6) % 6];
-    const double ra = 0.5 + 0.5 * uni(rng), rb = 0.5 + 0.5 * uni(rng);
-    auto rand_axis = [&]() { return V{uni(rng) - 0.5, uni(rng) - 0.5, uni(rng) - 0.5}; };
-    const V ka = rand_axis(), kb = rand_axis();
-    const double ta = 2 * kPi * uni(rng), tb = 2 * kPi * uni(rng);
-    const V u = unit(rand_axis());
-    RefEllipsoid A = make_ref({0.1, -0.2, 0.3}, ra, ra, ar_a * ra, ka, ta);
-    RefEllipsoid B = make_ref({0, 0, 0}, rb, rb, ar_b * rb, kb, tb);
-    const double reach = A.support(u) - dotp(u, A.c) + B.support(-1.0 * u);
-    B.c = A.c + ((0.9 + 0.099 * uni(rng)) * reach) * u;
-    const ct::PreparedEllipsoid pa = ct::prepare(pose_of(A, ka, ta)), pb = ct::prepare(pose_of(B, kb, tb));
+    const RandomPair pair = random_spheroid_pair(rng, ars, trial, 0.9, 0.099);
+    const RefEllipsoid &A = pair.A, &B = pair.B;
+    const ct::PreparedEllipsoid pa = ct::prepare(pair.pose_a()), pb = ct::prepare(pair.pose_b());
     const ct::ContactGeometry cold = exact.detect(pa, pb);
     if (!cold.touching) continue;
-    const V t = unit(cross(as_v(cold.normal), rand_axis()));
+    const V t = unit(cross(as_v(cold.normal), V{uni(rng) - 0.5, uni(rng) - 0.5, uni(rng) - 0.5}));
     const double angle = std::pow(10.0, -9.0 + 3.0 * uni(rng));
     const ct::Vec3 warm{cold.normal[0] + angle * t.x, cold.normal[1] + angle * t.y,
                         cold.normal[2] + angle * t.z};

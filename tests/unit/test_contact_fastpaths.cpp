@@ -121,6 +121,15 @@ void expect_same_forces(const ct::ContactForces &fast, const double *h_fast,
   EXPECT_LE(rel_diff(hf, hg, norm3(hg) + 1e-300), tol) << "trial " << trial;
 }
 
+// both tangential laws, both lever conventions and both damping prefactors in turn
+ct::ModelOptions options_of_trial(int trial) {
+  ct::ModelOptions options;
+  options.tangential = trial % 2 ? ct::TangentialModel::Mindlin : ct::TangentialModel::Langston;
+  options.lever = (trial / 2) % 2 ? ct::LeverConvention::LammpsGranular : ct::LeverConvention::ContactPoint;
+  options.normal_damping_prefactor = (trial / 4) % 2 ? 6.0 : 8.0;
+  return options;
+}
+
 }  // namespace
 
 // The sphere path of the pair style against the general detector (Newton search on spheres) and
@@ -130,16 +139,10 @@ TEST(ContactFastPaths, SpherePathMatchesGeneralSearchAndModel) {
   ct::DetectionSettings general_settings;
   general_settings.sphere_closed_form = false;
   ct::EllipsoidContactDetector general(general_settings);
-  const ct::TangentialModel laws[2] = {ct::TangentialModel::Langston, ct::TangentialModel::Mindlin};
-  const ct::LeverConvention levers[2] = {ct::LeverConvention::ContactPoint,
-                                         ct::LeverConvention::LammpsGranular};
   int sliding = 0, sticking = 0;
   for (int trial = 0; trial < 4000; ++trial) {
     const Case c = random_sphere_case(rng);
-    ct::ModelOptions options;
-    options.tangential = laws[trial % 2];
-    options.lever = levers[(trial / 2) % 2];
-    options.normal_damping_prefactor = (trial / 4) % 2 ? 6.0 : 8.0;
+    const ct::ModelOptions options = options_of_trial(trial);
     const bool update = (trial / 8) % 4 != 0;
     const ct::HertzMindlinModel model(options);
 
@@ -179,16 +182,10 @@ TEST(ContactFastPaths, SpherePathMatchesGeneralSearchAndModel) {
 // damping prefactors, with and without history update; spheres apart give no contact.
 TEST(ContactFastPaths, FusedSphereKernelMatchesGeometryPlusModel) {
   std::mt19937 rng(4711);
-  const ct::TangentialModel laws[2] = {ct::TangentialModel::Langston, ct::TangentialModel::Mindlin};
-  const ct::LeverConvention levers[2] = {ct::LeverConvention::ContactPoint,
-                                         ct::LeverConvention::LammpsGranular};
   int sliding = 0, sticking = 0, rolling = 0;
   for (int trial = 0; trial < 4000; ++trial) {
     const Case c = random_sphere_case(rng);
-    ct::ModelOptions options;
-    options.tangential = laws[trial % 2];
-    options.lever = levers[(trial / 2) % 2];
-    options.normal_damping_prefactor = (trial / 4) % 2 ? 6.0 : 8.0;
+    const ct::ModelOptions options = options_of_trial(trial);
     const bool update = (trial / 8) % 4 != 0;
     const ct::ModelConstants mc = ct::model_constants(c.coeff);
 
