@@ -12,6 +12,7 @@
 #include "contact/ellipsoid_contact.h"
 #include "contact/hertz_mindlin.h"
 #include "contact/sphere_pair.h"
+#include "contact/sphere_pair_sse2.h"
 
 #include <algorithm>
 #include <chrono>
@@ -157,10 +158,34 @@ int main(int argc, char **argv) {
       const ct::Vec3 d{c.xj[0] - c.xi[0], c.xj[1] - c.xi[1], c.xj[2] - c.xi[2]};
       ct::SpherePairForces f;
       if (ct::evaluate_sphere_pair(d, d[0] * d[0] + d[1] * d[1] + d[2] * d[2], c.ri, c.rj, c.vi, c.vj,
-                                   c.wi, c.wj, c.meff, mc, options, dt, &hist[3 * i], false, f))
+                                   c.wi, c.wj, c.meff, mc, options, dt, &hist[3 * i], true, f))
         sink += f.force_i[0] + f.torque_i[1];
     }
   });
+  double t_sse2 = 0.0;
+#ifdef FLUIDBED_SPHERE_PAIR_SSE2
+  t_sse2 = best_ns_per_contact(n, repeats, [&]() {
+    for (int i = 0; i + 1 < n; i += 2) {
+      ct::SpherePairBatch b;
+      for (int l = 0; l < 2; ++l) {
+        const SphereCase &c = spheres[i + l];
+        b.dx[l] = c.xj[0] - c.xi[0], b.dy[l] = c.xj[1] - c.xi[1], b.dz[l] = c.xj[2] - c.xi[2];
+        b.rsq[l] = b.dx[l] * b.dx[l] + b.dy[l] * b.dy[l] + b.dz[l] * b.dz[l];
+        b.ri[l] = c.ri, b.rj[l] = c.rj;
+        b.vix[l] = c.vi[0], b.viy[l] = c.vi[1], b.viz[l] = c.vi[2];
+        b.vjx[l] = c.vj[0], b.vjy[l] = c.vj[1], b.vjz[l] = c.vj[2];
+        b.wix[l] = c.wi[0], b.wiy[l] = c.wi[1], b.wiz[l] = c.wi[2];
+        b.wjx[l] = c.wj[0], b.wjy[l] = c.wj[1], b.wjz[l] = c.wj[2];
+        b.meff[l] = c.meff;
+        b.h[l] = &hist[3 * (i + l)];
+        b.mc[l] = &mc;
+      }
+      ct::SpherePairForces f[2];
+      ct::evaluate_sphere_pairs_sse2(b, options, dt, f);
+      sink += f[0].force_i[0] + f[1].torque_i[1];
+    }
+  });
+#endif
   const double t_general = best_ns_per_contact(n, repeats, [&]() {
     for (int i = 0; i < n; ++i) {
       const SphereCase &c = spheres[i];
@@ -201,6 +226,7 @@ int main(int argc, char **argv) {
   });
   std::printf("contacts %d, best of %d repeats, ns per contact:\n", n, repeats);
   std::printf("  spheres, fused kernel (sphere_pair.h)          %7.1f\n", t_fused);
+  std::printf("  spheres, SSE2 kernel, two contacts at once     %7.1f\n", t_sse2);
   std::printf("  spheres, closed form + general model           %7.1f\n", t_general);
   std::printf("  spheroids AR 0.5/2, warm-started detection     %7.1f\n", t_detect);
   std::printf("  spheroids AR 0.5/2, detection + general model  %7.1f\n", t_ellipsoid);

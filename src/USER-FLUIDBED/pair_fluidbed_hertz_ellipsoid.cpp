@@ -29,6 +29,7 @@
 
 #include "contact/model_options.h"
 #include "contact/sphere_pair.h"
+#include "contact/sphere_pair_sse2.h"
 
 #include <chrono>
 #include <cmath>
@@ -371,12 +372,64 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_sphere_pairs()
 
   double contacts = 0.0, model_time = 0.0;
   using Clock = std::chrono::steady_clock;
-  Clock::time_point t0;
+
+  // one contact with the scalar kernel (the pair is within reach; history zeroed if new)
+  auto one_pair = [&](int i, int j, int jj, int *touch, double *history, double delx, double dely,
+                      double delz, double rsq) {
+    Clock::time_point t0;
+    if (PROFILE) t0 = Clock::now();
+    const double m_i = rmass[i], m_j = rmass[j];
+    ct::SpherePairForces sf;
+    const bool touching = ct::evaluate_sphere_pair(
+        {-delx, -dely, -delz}, rsq, radius[i], radius[j], v[i], v[j], om[i], om[j],
+        m_i * m_j / (m_i + m_j), constants[type[i] * ntypes1 + type[j]], opts, dt, history,
+        update_history, sf);
+    if (PROFILE) model_time += std::chrono::duration<double>(Clock::now() - t0).count();
+    if (!touching) {  // only at |d| = r_i + r_j in floating point
+      touch[jj] = 0;
+      return;
+    }
+    touch[jj] = 1;
+    contacts += (newton_pair || j < nlocal) ? 1.0 : 0.5;
+    apply_contact(f, torque, i, j, sf.force_i, sf.torque_i, sf.torque_j, delx, dely, delz);
+  };
+
+#ifdef FLUIDBED_SPHERE_PAIR_SSE2
+  // the thesis' default model (langston, contact-point levers) in SSE2 batches of two contacts
+  // (core/contact/sphere_pair_sse2.h: the same bits as the scalar kernel); a batch that it does
+  // not cover (a pair without friction or exactly touching) runs through the scalar kernel
+  const bool batched = !PROFILE && update_history &&
+                       opts.tangential == ct::TangentialModel::Langston &&
+                       opts.lever == ct::LeverConvention::ContactPoint;
+  ct::SpherePairBatch batch;
+  int queued = 0, queued_j[2] = {0, 0}, queued_jj[2] = {0, 0};
+  auto flush_batch = [&](int i, int *touch) {
+    if (queued == 2 && ct::batch_usable(batch)) {
+      ct::SpherePairForces out[2];
+      ct::evaluate_sphere_pairs_sse2(batch, opts, dt, out);
+      for (int l = 0; l < 2; l++) {
+        const int j = queued_j[l];
+        touch[queued_jj[l]] = 1;
+        contacts += (newton_pair || j < nlocal) ? 1.0 : 0.5;
+        apply_contact(f, torque, i, j, out[l].force_i, out[l].torque_i, out[l].torque_j,
+                      -batch.dx[l], -batch.dy[l], -batch.dz[l]);
+      }
+    } else {
+      for (int l = 0; l < queued; l++)
+        one_pair(i, queued_j[l], queued_jj[l], touch, batch.h[l], -batch.dx[l], -batch.dy[l],
+                 -batch.dz[l], batch.rsq[l]);
+    }
+    queued = 0;
+  };
+#endif
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
+    const double r_i = radius[i];
+#ifdef FLUIDBED_SPHERE_PAIR_SSE2
     const ct::ModelConstants *constants_i = &constants[type[i] * ntypes1];
-    const double r_i = radius[i], m_i = rmass[i];
+    const double m_i = rmass[i];
+#endif
     const double xi0 = x[i][0], xi1 = x[i][1], xi2 = x[i][2];
     int *touch = firsttouch[i];
     double *allhistory = firsthistory[i];
@@ -396,22 +449,34 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_sphere_pairs()
         }
         continue;
       }
-      if (PROFILE) t0 = Clock::now();
       if (touch[jj] == 0) history[0] = history[1] = history[2] = 0.0;  // a new contact
-      const double m_j = rmass[j];
-      ct::SpherePairForces sf;
-      const bool touching = ct::evaluate_sphere_pair(
-          {-delx, -dely, -delz}, rsq, r_i, radius[j], v[i], v[j], om[i], om[j],
-          m_i * m_j / (m_i + m_j), constants_i[type[j]], opts, dt, history, update_history, sf);
-      if (PROFILE) model_time += std::chrono::duration<double>(Clock::now() - t0).count();
-      if (!touching) {  // only at |d| = r_i + r_j in floating point
-        touch[jj] = 0;
+#ifdef FLUIDBED_SPHERE_PAIR_SSE2
+      if (batched) {  // queue the pair; two queued pairs run as one SSE2 batch
+        const int l = queued++;
+        batch.dx[l] = -delx;
+        batch.dy[l] = -dely;
+        batch.dz[l] = -delz;
+        batch.rsq[l] = rsq;
+        batch.ri[l] = r_i;
+        batch.rj[l] = radius[j];
+        batch.vix[l] = v[i][0], batch.viy[l] = v[i][1], batch.viz[l] = v[i][2];
+        batch.vjx[l] = v[j][0], batch.vjy[l] = v[j][1], batch.vjz[l] = v[j][2];
+        batch.wix[l] = om[i][0], batch.wiy[l] = om[i][1], batch.wiz[l] = om[i][2];
+        batch.wjx[l] = om[j][0], batch.wjy[l] = om[j][1], batch.wjz[l] = om[j][2];
+        batch.meff[l] = m_i * rmass[j] / (m_i + rmass[j]);
+        batch.h[l] = history;
+        batch.mc[l] = &constants_i[type[j]];
+        queued_j[l] = j;
+        queued_jj[l] = jj;
+        if (queued == 2) flush_batch(i, touch);
         continue;
       }
-      touch[jj] = 1;
-      contacts += (newton_pair || j < nlocal) ? 1.0 : 0.5;
-      apply_contact(f, torque, i, j, sf.force_i, sf.torque_i, sf.torque_j, delx, dely, delz);
+#endif
+      one_pair(i, j, jj, touch, history, delx, dely, delz, rsq);
     }
+#ifdef FLUIDBED_SPHERE_PAIR_SSE2
+    if (queued) flush_batch(i, touch);
+#endif
   }
   counted[OUT_MODEL_TIME] += model_time;
   publish_outputs(contacts);

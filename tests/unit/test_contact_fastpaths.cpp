@@ -16,6 +16,7 @@
 #include "contact/ellipsoid_contact.h"
 #include "contact/hertz_mindlin.h"
 #include "contact/sphere_pair.h"
+#include "contact/sphere_pair_sse2.h"
 
 #include <gtest/gtest.h>
 
@@ -223,6 +224,69 @@ TEST(ContactFastPaths, FusedSphereKernelMatchesGeometryPlusModel) {
   EXPECT_GT(sticking, 400);
   EXPECT_GT(rolling, 1000);
 }
+
+#ifdef FLUIDBED_SPHERE_PAIR_SSE2
+// The SSE2 kernel of two contacts (the pair loop of atom_style sphere with the default model)
+// against the scalar kernel lane by lane: the same bits for forces, torques and the advanced
+// history (== treats +0 and -0 alike), for sticking and sliding contacts, with and without rolling
+// friction, different type pairs in the two lanes; batches it does not cover are refused.
+TEST(ContactFastPaths, SSE2KernelGivesTheBitsOfTheScalarKernel) {
+  std::mt19937 rng(31337);
+  ct::ModelOptions options;  // langston, contact-point levers
+  int sliding = 0, sticking = 0, refused = 0, batches = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    options.normal_damping_prefactor = trial % 2 ? 6.0 : 8.0;
+    const Case c[2] = {random_sphere_case(rng), random_sphere_case(rng)};
+    ct::ModelConstants mc[2];
+    ct::SpherePairBatch b;
+    double hb[2][3], hs[2][3];
+    for (int l = 0; l < 2; ++l) {
+      mc[l] = ct::model_constants(c[l].coeff);
+      const ct::Vec3 d{c[l].cb[0] - c[l].ca[0], c[l].cb[1] - c[l].ca[1], c[l].cb[2] - c[l].ca[2]};
+      b.dx[l] = d[0], b.dy[l] = d[1], b.dz[l] = d[2];
+      b.rsq[l] = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      b.ri[l] = c[l].ra, b.rj[l] = c[l].rb;
+      b.vix[l] = c[l].kin.v_i[0], b.viy[l] = c[l].kin.v_i[1], b.viz[l] = c[l].kin.v_i[2];
+      b.vjx[l] = c[l].kin.v_j[0], b.vjy[l] = c[l].kin.v_j[1], b.vjz[l] = c[l].kin.v_j[2];
+      b.wix[l] = c[l].kin.omega_i[0], b.wiy[l] = c[l].kin.omega_i[1], b.wiz[l] = c[l].kin.omega_i[2];
+      b.wjx[l] = c[l].kin.omega_j[0], b.wjy[l] = c[l].kin.omega_j[1], b.wjz[l] = c[l].kin.omega_j[2];
+      b.meff[l] = c[l].kin.meff;
+      for (int k = 0; k < 3; ++k) hb[l][k] = hs[l][k] = c[l].history[k];
+      b.h[l] = hb[l];
+      b.mc[l] = &mc[l];
+    }
+    if (!ct::batch_usable(b)) {  // a lane without friction
+      EXPECT_TRUE(!(c[0].coeff.friction > 0.0) || !(c[1].coeff.friction > 0.0)) << "trial " << trial;
+      ++refused;
+      continue;
+    }
+    ++batches;
+    ct::SpherePairForces vec[2];
+    ct::evaluate_sphere_pairs_sse2(b, options, 2e-6, vec);
+    for (int l = 0; l < 2; ++l) {
+      const ct::Vec3 d{b.dx[l], b.dy[l], b.dz[l]};
+      ct::SpherePairForces sc;
+      ASSERT_TRUE(ct::evaluate_sphere_pair(d, b.rsq[l], b.ri[l], b.rj[l], c[l].kin.v_i.data(),
+                                           c[l].kin.v_j.data(), c[l].kin.omega_i.data(),
+                                           c[l].kin.omega_j.data(), b.meff[l], mc[l], options,
+                                           2e-6, hs[l], true, sc));
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(vec[l].force_i[k], sc.force_i[k]) << "trial " << trial << " lane " << l;
+        EXPECT_EQ(vec[l].torque_i[k], sc.torque_i[k]) << "trial " << trial << " lane " << l;
+        EXPECT_EQ(vec[l].torque_j[k], sc.torque_j[k]) << "trial " << trial << " lane " << l;
+        EXPECT_EQ(hb[l][k], hs[l][k]) << "trial " << trial << " lane " << l;
+      }
+      EXPECT_EQ(vec[l].normal_elastic, sc.normal_elastic);
+      EXPECT_EQ(vec[l].sliding, sc.sliding) << "trial " << trial << " lane " << l;
+      (sc.sliding ? sliding : sticking)++;
+    }
+  }
+  EXPECT_GT(batches, 2500);
+  EXPECT_GT(refused, 100);
+  EXPECT_GT(sliding, 400);
+  EXPECT_GT(sticking, 400);
+}
+#endif
 
 // The rotation of the tangential history into the tangent plane (langston law: always, the length
 // factor as one square root) against a reference written here: the projection h - (h.n) n

@@ -32,9 +32,9 @@ ELASTIC = {"cn": 0, "ct": 0, "mur": 0}
 FULL = {"cn": 0.2, "ct": 0.2, "mur": 2e-6}
 
 
-def run(mode, coeffs, tag="", np=None, source=None):
+def run(mode, coeffs, tag="", np=None, source=None, prof="no"):
     text = (source or deck).replace("dump.${mode}", "dump.%s${mode}" % tag).replace("restart.half", "restart.%shalf" % tag)
-    v = dict(coeffs, mode=mode, half=half)
+    v = dict(coeffs, mode=mode, half=half, prof=prof)
     return run_lmp(args, text, "in.%s%s" % (tag, mode), variables=v, np=np)
 
 
@@ -90,6 +90,11 @@ compare(a, b, "spheres restart", 1e-8, spin="omega")
 sph = run("straight", FULL, tag="sphfull", source=sphere_deck)
 th = read_thermo(sph.log)[-1]
 checks.true(max(th["c_cp[1]"]) >= 8, "spheres: contacts form (max %g)" % max(th["c_cp[1]"]))
+# the SSE2 batches of two contacts give the bits of the scalar kernel (profile yes runs scalar)
+run("straight", FULL, tag="sphscalar", source=sphere_deck, prof="yes")
+a = read_dump(os.path.join(args.workdir, "dump.sphfullstraight"))[-1]["atoms"]
+s = read_dump(os.path.join(args.workdir, "dump.sphscalarstraight"))[-1]["atoms"]
+compare(a, s, "spheres batched vs scalar kernel", 1e-300, spin="omega")
 if args.np > 1:
     a = read_dump(os.path.join(args.workdir, "dump.sphfullstraight"))[-1]["atoms"]
     run("straight", FULL, tag="sphserial", np=1, source=sphere_deck)
