@@ -43,7 +43,7 @@ static const char *const STYLE = "pair fluidbed/hertz/ellipsoid";
 /* ---------------------------------------------------------------------- */
 
 PairFluidbedHertzEllipsoid::PairFluidbedHertzEllipsoid(LAMMPS *lmp) :
-    Pair(lmp), profile(false), omega(nullptr), bounding(nullptr), prepared_index(nullptr), nmax_omega(0),
+    Pair(lmp), profile(false), advance(true), omega(nullptr), bounding(nullptr), prepared_index(nullptr), nmax_omega(0),
     x_reference(nullptr), q_reference(nullptr), motion(nullptr), reference_build(-1), reference_nall(-1),
     skip_valid(false), fix_history(nullptr), avec(nullptr), sphere_style(false)
 {
@@ -109,15 +109,23 @@ ct::InteractionCoefficients &PairFluidbedHertzEllipsoid::coeff_of(int i, int j)
 /* ----------------------------------------------------------------------
    pair_style fluidbed/hertz/ellipsoid [damping_prefactor 8|6] [tangential langston|mindlin]
                                        [lever contact|lammps] [profile yes|no]
+                                       [advance yes|no]
 ------------------------------------------------------------------------- */
 
 void PairFluidbedHertzEllipsoid::settings(int narg, char **arg)
 {
   options = ct::ModelOptions();
   profile = false;
+  advance = true;
   for (int iarg = 0; iarg < narg; iarg += 2) {
     if (iarg + 1 >= narg)
       error->all(FLERR, "Illegal {} command: missing value for keyword '{}'", STYLE, arg[iarg]);
+    if (strcmp(arg[iarg], "advance") == 0) {
+      if (strcmp(arg[iarg + 1], "yes") == 0) advance = true;
+      else if (strcmp(arg[iarg + 1], "no") == 0) advance = false;
+      else error->all(FLERR, "Illegal {} command: advance must be yes or no, not '{}'", STYLE, arg[iarg + 1]);
+      continue;
+    }
     if (strcmp(arg[iarg], "profile") == 0) {
       if (strcmp(arg[iarg + 1], "yes") == 0) profile = true;
       else if (strcmp(arg[iarg + 1], "no") == 0) profile = false;
@@ -538,19 +546,31 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
       const int j = jlist[jj] & NEIGHMASK;
 #if defined(__GNUC__)
       if (jj + 2 < jnum) {
-        // the next neighbours' data come from scattered atoms: prefetch them (latency-bound loop)
+        // the next neighbours' data come from scattered atoms: prefetch them (latency-bound
+        // loop), all of them only for a pair that the margin test below will not skip
         const int jn = jlist[jj + 2] & NEIGHMASK;
-        __builtin_prefetch(x[jn]);
-        __builtin_prefetch(v[jn]);
-        __builtin_prefetch(omega[jn]);
-        const int pn = prepared_index[jn];
-        if (pn >= 0) {
-          __builtin_prefetch(&prepared[pn]);
-          __builtin_prefetch(reinterpret_cast<const char *>(&prepared[pn]) + 64);
+        __builtin_prefetch(&motion[jn]);
+        if (touch[jj + 2] || !(allhistory[kHistorySize * (jj + 2)] > 0.0)) {
+          __builtin_prefetch(x[jn]);
+          __builtin_prefetch(v[jn]);
+          __builtin_prefetch(omega[jn]);
+          const int pn = prepared_index[jn];
+          if (pn >= 0) {
+            __builtin_prefetch(&prepared[pn]);
+            __builtin_prefetch(reinterpret_cast<const char *>(&prepared[pn]) + 64);
+          }
         }
       }
 #endif
       double *history = &allhistory[kHistorySize * jj];
+      // conservative advancement of a pair apart: history[0] holds the margin M = g - mu_i - mu_j
+      // (g = -f(n) the gap along its separating direction n when last tested, mu the motion
+      // bounds then). Since f along a fixed n changes by at most the change of the two support
+      // functions, f(n) < 0 still holds while mu_i + mu_j (now) < M: n still separates, which
+      // is exactly what the search from the warm start n would find (its first evaluation).
+      // Tested first, before any other data of j are read. (A sphere pair not touching has
+      // history[0] = 0: never skipped.)
+      if (skip_valid && touch[jj] == 0 && history[0] > motion[i] + motion[j]) continue;
       const double delx = x_i[0] - x[j][0], dely = x_i[1] - x[j][1], delz = x_i[2] - x[j][2];
       const double rsq = delx * delx + dely * dely + delz * delz;
       const double reach = bound_i + bounding[j];
@@ -583,6 +603,7 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
         if (PROFILE) weighted[OUT_MODEL_TIME] += seconds(t0, Clock::now());
         if (!touching) {  // only at |d| = r_i + r_j in floating point
           touch[jj] = 0;
+          history[0] = history[1] = history[2] = 0.0;  // (a margin of zero: never skipped)
           continue;
         }
         touch[jj] = 1;
@@ -590,15 +611,6 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
         apply_contact(f, torque, i, j, sf.force_i, sf.torque_i, sf.torque_j, delx, dely, delz);
         continue;
       } else {
-        // conservative advancement of a pair apart: history[0] holds the margin M = g - mu_i - mu_j
-        // (g = -f(n) the gap along its separating direction n when last tested, mu the motion
-        // bounds then). Since f along a fixed n changes by at most the change of the two support
-        // functions, f(n) < 0 still holds while mu_i + mu_j (now) < M: n still separates, which
-        // is exactly what the search from the warm start n would find (its first evaluation).
-        if (skip_valid && touch[jj] == 0 && history[0] > motion[i] + motion[j]) {
-          if (PROFILE) weighted[OUT_DETECT_TIME] += seconds(t0, Clock::now());
-          continue;
-        }
         // warm start: the last common normal, or the last separating direction of a pair apart
         const ct::Vec3 warm{history[3], history[4], history[5]};
         const bool have_warm = warm[0] * warm[0] + warm[1] * warm[1] + warm[2] * warm[2] > 0.25;
@@ -633,7 +645,7 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
         // it at the next neighbour-list build, as only touching pairs are carried over)
         // and the margin for skipping the next tests (conservative advancement, above)
         double margin = 0.0;
-        if (skip_valid && g.separation > 0.0)
+        if (advance && skip_valid && g.separation > 0.0)
           margin = MAX(0.0, g.separation - motion[i] - motion[j] - 1e-12 * reach);
         touch[jj] = 0;
         history[0] = margin;

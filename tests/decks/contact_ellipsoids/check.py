@@ -8,6 +8,8 @@ parallel consistency, and physical sanity.
   comparison uses friction but no damping and no rolling friction: LAMMPS evaluates forces in a
   run with the half-step velocity but in the setup of a run with the full-step one, so any
   velocity-dependent force makes restarts differ at the level of dt (as for pair granular).
+* The conservative advancement of pairs apart (pair_style ... advance yes, the default) gives the
+  run without it (advance no) to round-off.
 * With --np 2 the same run on 1 rank agrees (atoms migrate between ranks during the fall).
 * The same restart and 1-vs-2-rank comparisons for the sphere-only mode (atom_style sphere +
   fix nve/sphere; its pair history is the tangential displacement only), in.sphere_bed.
@@ -32,9 +34,9 @@ ELASTIC = {"cn": 0, "ct": 0, "mur": 0}
 FULL = {"cn": 0.2, "ct": 0.2, "mur": 2e-6}
 
 
-def run(mode, coeffs, tag="", np=None, source=None, prof="no"):
+def run(mode, coeffs, tag="", np=None, source=None, prof="no", adv="yes"):
     text = (source or deck).replace("dump.${mode}", "dump.%s${mode}" % tag).replace("restart.half", "restart.%shalf" % tag)
-    v = dict(coeffs, mode=mode, half=half, prof=prof)
+    v = dict(coeffs, mode=mode, half=half, prof=prof, adv=adv)
     return run_lmp(args, text, "in.%s%s" % (tag, mode), variables=v, np=np)
 
 
@@ -71,6 +73,11 @@ for aid, x in a.items():
         break
 else:
     checks.true(True, "all atoms inside the walls")
+
+# skipping pairs apart by their margins changes only where later searches start (round-off)
+run("straight", FULL, tag="noadv", adv="no")
+s = read_dump(os.path.join(args.workdir, "dump.noadvstraight"))[-1]["atoms"]
+compare(a, s, "advance yes vs no", 1e-6)
 
 if args.np > 1:
     serial = run("straight", FULL, tag="serial", np=1)
