@@ -1,5 +1,6 @@
 // Micro-benchmark of the contact kernels of core/contact on synthetic contacts (no LAMMPS): the
-// fused sphere-pair kernel, the closed-form sphere geometry + general model it replaces, and the
+// fused sphere-pair kernel, its SSE2 form for two contacts at once, the closed-form sphere
+// geometry + general model it replaces (all advancing the tangential history), and the
 // warm-started ellipsoid detection + general model (the per-contact work of a settled bed: the
 // warm start is the last step's normal turned by ~1e-7 rad). Each kernel runs over N contacts
 // stored in arrays, R times; the best time per contact is printed (the best of many short
@@ -164,6 +165,7 @@ int main(int argc, char **argv) {
   });
   double t_sse2 = 0.0;
 #ifdef FLUIDBED_SPHERE_PAIR_SSE2
+  reset(spheres);
   t_sse2 = best_ns_per_contact(n, repeats, [&]() {
     for (int i = 0; i + 1 < n; i += 2) {
       ct::SpherePairBatch b;
@@ -186,6 +188,7 @@ int main(int argc, char **argv) {
     }
   });
 #endif
+  reset(spheres);
   const double t_general = best_ns_per_contact(n, repeats, [&]() {
     for (int i = 0; i < n; ++i) {
       const SphereCase &c = spheres[i];
@@ -201,7 +204,7 @@ int main(int argc, char **argv) {
         kin.omega_j[k] = c.wj[k];
       }
       kin.meff = c.meff;
-      const ct::ContactForces f = ct::evaluate_contact(g, kin, mc, options, dt, &hist[3 * i], false);
+      const ct::ContactForces f = ct::evaluate_contact(g, kin, mc, options, dt, &hist[3 * i], true);
       sink += f.force_i[0] + f.torque_i[1];
     }
   });
@@ -220,7 +223,7 @@ int main(int argc, char **argv) {
       ct::ContactGeometry g;
       detector.detect_into(c.a, c.b, &c.warm, g);
       if (!g.touching) continue;
-      const ct::ContactForces f = ct::evaluate_contact(g, c.kin, mc, options, dt, &hist[3 * i], false);
+      const ct::ContactForces f = ct::evaluate_contact(g, c.kin, mc, options, dt, &hist[3 * i], true);
       sink += f.force_i[0] + f.torque_i[1];
     }
   });
