@@ -333,17 +333,17 @@ void PairFluidbedHertzEllipsoid::update_per_atom_kinematics()
 void PairFluidbedHertzEllipsoid::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  // atom_style sphere: radius and omega of the atoms are used as they are
-  if (!sphere_style) update_per_atom_kinematics();
-  if (sphere_style) {
+  if (sphere_style) {  // radius and omega of the atoms are used as they are
     if (profile)
       compute_sphere_pairs<true>();
     else
       compute_sphere_pairs<false>();
-  } else if (profile) {
-    compute_pairs<true>();
   } else {
-    compute_pairs<false>();
+    update_per_atom_kinematics();
+    if (profile)
+      compute_pairs<true>();
+    else
+      compute_pairs<false>();
   }
   if (vflag_fdotr) virial_fdotr_compute();
 }
@@ -491,7 +491,7 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_sphere_pairs()
 }
 
 /* ----------------------------------------------------------------------
-   the pair loop; PROFILE adds the timers around detection and force model
+   the pair loop of atom_style ellipsoid; PROFILE adds the timers around detection and force model
 ------------------------------------------------------------------------- */
 
 template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
@@ -524,14 +524,14 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
     return std::chrono::duration<double>(b - a).count();
   };
   Clock::time_point t0;
-  // per-pair scratch, constructed once: detect_into and sphere_contact set every field read
+  // per-pair scratch, constructed once: detect_into sets every field read
   ct::ContactGeometry g;
   ct::PreparedEllipsoid sphere_prepared;  // a sphere meeting an ellipsoid
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
-    if (!sphere_style && ellipsoid[i] < 0)
+    if (ellipsoid[i] < 0)
       error->one(FLERR, "{}: atom {} has no ellipsoid shape", STYLE, atom->tag[i]);
     const ct::ModelConstants *constants_i = &constants[itype * ntypes1];
     const bool sphere_i = prepared_index[i] < 0;
@@ -584,7 +584,7 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
         }
         continue;
       }
-      if (!sphere_style && ellipsoid[j] < 0)
+      if (ellipsoid[j] < 0)
         error->one(FLERR, "{}: atom {} has no ellipsoid shape", STYLE, atom->tag[j]);
       // pairs across ranks are computed twice with newton off: count each half
       const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
