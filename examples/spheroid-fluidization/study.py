@@ -1,0 +1,484 @@
+#!/usr/bin/python3
+"""Liquid fluidization of mono-sized spheroids (thesis Ch. 4; Escudie et al. 2006a set-up).
+
+For every aspect ratio AR: pour the bed (in.pour, once), then fluidize it at each superficial velocity
+U0 (in.fluidize, one independent run per U0 from the same poured bed, as in the thesis) until the bed
+is steady, and reduce the time series of the steady window to one row per (AR, U0):
+  dp/W        time-averaged frictional pressure drop over the buoyant bed weight (Fig. 4-5),
+  sd(dp/W)    its standard deviation over the window (the pressure-gradient fluctuation, Fig. 4-3d),
+  eps         bed voidage from the particles, 1 - V_s/(A h) with h = 2 <z> (Fig. 4-10),
+  theta       mean orientation angle between the symmetry axis and z (Figs. 4-15, 4-16),
+  entrained   particles more than 3 dv above the bed height h (Fig. 4-2).
+and per AR: U_mf (intersection of the packed-bed branch with dp/W = 1, see README "Methods"),
+U_tran = the U0 of the largest sd(dp/W) (Fig. 4-4), and the Richardson-Zaki U_e and n of the
+fluidized points (fluidbed-tool rz, Fig. 4-11).
+
+Steady state: a run advances in chunks of --chunk s (from its last checkpoint: resumable) and stops
+when t >= --tmin and the mean bed height of the last two windows of --window s differ by less than
+--steady (relative), or at --tmax. The averages are over the last window.
+
+  examples/spheroid-fluidization/study.py                   # quick mode: N = 1125, all ARs, default U0
+  examples/spheroid-fluidization/study.py --full --ar 1.0,0.28 --u0 0.1,0.251
+  examples/spheroid-fluidization/study.py --estimate        # run list and estimated wall time
+  examples/spheroid-fluidization/study.py --analyse         # CSV + plots from what has run
+  examples/spheroid-fluidization/study.py --ci              # CI size (tests/decks/spheroid_fluidization)
+"""
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+here = os.path.dirname(os.path.abspath(__file__))
+repo = os.path.abspath(os.path.join(here, "..", ".."))
+
+# thesis Table 4-2 (potentials/thesis-ch4-liquid-mono-spheroids.lmp)
+P = dict(rhop=2160.3, dv=9.525e-3, rhof=1000.0, mu=1.0e-3, W=0.127, D=4 * 9.525e-3, N=4500)
+AR_ALL = [1.0, 0.28, 3.5, 0.5, 2.5, 5.33, 1.5, 0.75]   # in the order they run
+U0_DEFAULT = [0.02, 0.04, 0.055, 0.07, 0.1, 0.15, 0.2, 0.251, 0.316]
+# thesis numbers quoted in the text of Ch. 4 (the figures' data are not tabulated)
+THESIS = {
+    "Utran_over_Umf": {1.0: 1.87, 3.5: 3.46, 0.28: 5.56},
+    "theta": {(0.28, 0.1): 36.7, (3.5, 0.251): 48.0},
+}
+# measured cost (bench/RESULTS.md "spheroid fluidization"): particle-steps per second on one core of the
+# shared 2-core VM, kernel mapping, coupling every 50 steps; spheroids from the AR 0.28 run
+RATE = {1.0: 1.1e6, "spheroid": 6.0e5}
+
+
+def fmt_ar(ar):
+    return ("%.2f" % ar).rstrip("0").rstrip(".") if ar != 1.0 else "1.0"
+
+
+def ar_label(ar):
+    s = "%g" % ar
+    return s + ".0" if "." not in s else s
+
+
+def packed(out, ar, n):
+    return os.path.join(out, "packed.AR%s.N%d.restart" % (ar_label(ar), n))
+
+
+def run_label(ar, u0):
+    return "AR%s.U%.3f" % (ar_label(ar), u0)
+
+
+def lmp_cmd(args, np_):
+    lmp = args.lmp or os.environ.get("FLUIDBED_LMP") or os.path.join(repo, "build", "lmp")
+    if np_ > 1:
+        return [os.environ.get("FLUIDBED_MPIRUN") or os.path.join(repo, "tools", "build", "mpirun.sh"), str(np_), lmp]
+    return [lmp]
+
+
+def read_series(path):
+    """Rows of a fix print series, deduplicated by step (a resumed run rewrites rows after its checkpoint)."""
+    rows = {}
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            v = line.split()
+            try:
+                rows[int(v[0])] = [float(x) for x in v]
+            except ValueError:
+                continue
+    return [rows[k] for k in sorted(rows)]
+
+
+COLS = ["step", "t", "U0", "dp", "dpavg", "Wb", "eps", "eps_cells", "h", "ztop", "nent", "theta", "contacts"]
+
+
+def column(rows, name):
+    i = COLS.index(name)
+    return [r[i] for r in rows]
+
+
+def window(rows, t0, t1):
+    return [r for r in rows if t0 < r[1] <= t1 + 1e-9]
+
+
+def mean(x):
+    return sum(x) / len(x) if x else float("nan")
+
+
+def sd(x):
+    if len(x) < 2:
+        return float("nan")
+    m = mean(x)
+    return math.sqrt(sum((v - m) ** 2 for v in x) / (len(x) - 1))
+
+
+def steady(rows, args):
+    """(is steady, t) from the bed height of the last two windows."""
+    if not rows:
+        return False, 0.0
+    t = rows[-1][1]
+    if t < args.tmin - 1e-9:
+        return False, t
+    a = column(window(rows, t - 2 * args.window, t - args.window), "h")
+    b = column(window(rows, t - args.window, t), "h")
+    if len(a) < 3 or len(b) < 3:
+        return False, t
+    return abs(mean(b) - mean(a)) <= args.steady * mean(b), t
+
+
+def latest_checkpoint(d, label):
+    c = [p for p in glob.glob(os.path.join(d, label + ".check.*.restart")) if os.path.getsize(p) > 0]
+    return max(c, key=os.path.getmtime) if c else None
+
+
+def log(msg):
+    print("[spheroid-fluidization] " + msg, flush=True)
+
+
+def pour(args, ar):
+    out = args.out
+    f = packed(out, ar, args.npart)
+    if os.path.exists(f):
+        return f
+    log("AR %s: pouring %d particles (in.pour)" % (ar_label(ar), args.npart))
+    t0 = time.time()
+    cmd = lmp_cmd(args, args.np) + ["-in", os.path.join(here, "in.pour"), "-var", "AR", ar_label(ar), "-var", "npart",
+                                     str(args.npart), "-var", "potdir", os.path.join(repo, "potentials"), "-var",
+                                     "outdir", out, "-var", "dtdem", str(args.dt), "-log",
+                                     os.path.join(out, "log.pour.AR%s.N%d" % (ar_label(ar), args.npart))]
+    with open(os.path.join(out, "screen.pour.AR%s" % ar_label(ar)), "w") as so:
+        subprocess.run(cmd, check=True, cwd=out, stdout=so, stderr=subprocess.STDOUT)
+    log("AR %s: poured in %.0f s" % (ar_label(ar), time.time() - t0))
+    return f
+
+
+def fluidize(args, ar, u0):
+    d = os.path.join(args.out, run_label(ar, u0))
+    os.makedirs(d, exist_ok=True)
+    label = "run"
+    series = os.path.join(d, label + ".series.txt")
+    done = os.path.join(d, "DONE")
+    if os.path.exists(done):
+        return d
+    start = pour(args, ar)
+    wall0 = time.time()
+    while True:
+        rows = read_series(series)
+        ok, t = steady(rows, args)
+        if ok or t >= args.tmax - 1e-9:
+            with open(done, "w") as f:
+                f.write("steady %s t %.4f\n" % (ok, t))
+            log("%s: %s at t = %.2f s" % (run_label(ar, u0), "steady" if ok else "tmax reached", t))
+            return d
+        ck = latest_checkpoint(d, label)
+        tend = min(args.tmax, max(args.tmin, t + args.chunk))
+        log("%s: running to t = %.2f s (from %s)" % (run_label(ar, u0), tend, "checkpoint" if ck else "packed bed"))
+        cmd = lmp_cmd(args, args.np) + [
+            "-in", os.path.join(here, "in.fluidize"), "-var", "start", ck or start, "-var", "U0", "%.6g" % u0,
+            "-var", "tend", "%.6g" % tend, "-var", "potdir", os.path.join(repo, "potentials"), "-var", "outdir", d,
+            "-var", "label", label, "-var", "dtdem", str(args.dt), "-var", "every", str(args.every),
+            "-var", "mapping", args.mapping, "-var", "ndump", str(args.ndump), "-var", "ncheck", str(args.ncheck),
+            "-log", os.path.join(d, "log.%d" % int(time.time()))]
+        t1 = time.time()
+        with open(os.path.join(d, "screen.txt"), "a") as so:
+            subprocess.run(cmd, check=True, cwd=d, stdout=so, stderr=subprocess.STDOUT)
+        with open(os.path.join(d, "wall.txt"), "a") as f:
+            f.write("%.6g %.6g %.3f\n" % (t, tend, time.time() - t1))
+        if time.time() - wall0 > args.budget > 0:
+            log("%s: wall-time budget reached, stopping (resume by running again)" % run_label(ar, u0))
+            return None
+
+
+def reduce_run(args, ar, u0):
+    d = os.path.join(args.out, run_label(ar, u0))
+    rows = read_series(os.path.join(d, "run.series.txt"))
+    if not rows:
+        return None
+    t = rows[-1][1]
+    w = window(rows, t - args.window, t)
+    if len(w) < 3:
+        return None
+    Wb = w[-1][5]
+    dpw = [r[3] / Wb for r in w]
+    h = column(w, "h")
+    nd = os.path.exists(os.path.join(d, "DONE"))
+    wall = 0.0
+    simt = 0.0
+    if os.path.exists(os.path.join(d, "wall.txt")):
+        for line in open(os.path.join(d, "wall.txt")):
+            a, b, c = (float(x) for x in line.split())
+            wall += c
+            simt += b - a
+    ergun = ergun_dp(u0, mean(column(w, "eps")), mean(h), ar) / Wb
+    return dict(AR=ar, U0=u0, t_end=t, window=args.window, steady=int(nd), dpW=mean(dpw), dpW_sd=sd(dpw),
+                dpW_ergun=ergun, dp_over_ergun=mean(dpw) / ergun,
+                eps=mean(column(w, "eps")), eps_sd=sd(column(w, "eps")), h_bed=mean(h), theta=mean(column(w, "theta")),
+                entrained=mean(column(w, "nent")), contacts=mean(column(w, "contacts")),
+                wall_per_sim_s=(wall / simt if simt > 0 else float("nan")), npart=args.npart)
+
+
+def umf_from_curve(pts):
+    """U_mf: the packed-bed branch dp/W = a U + b U^2 (Ergun's form, least squares through the origin over the
+    points with dp/W < 0.9) meets the fluidized plateau dp/W = mean of the points with U0 above the first
+    point that reaches 0.97. None if either branch has fewer than 2 points."""
+    pts = sorted(pts)
+    fixed = [(u, y) for u, y in pts if y < 0.9]
+    first = next((u for u, y in pts if y >= 0.97), None)
+    if first is None or len(fixed) < 2:
+        return None
+    plateau = mean([y for u, y in pts if u >= first])
+    s11 = sum(u ** 2 for u, _ in fixed)
+    s12 = sum(u ** 3 for u, _ in fixed)
+    s22 = sum(u ** 4 for u, _ in fixed)
+    r1 = sum(u * y for u, y in fixed)
+    r2 = sum(u * u * y for u, y in fixed)
+    det = s11 * s22 - s12 * s12
+    a = (r1 * s22 - r2 * s12) / det
+    b = (s11 * r2 - s12 * r1) / det
+    if abs(b) < 1e-12:
+        return plateau / a
+    disc = a * a + 4 * b * plateau
+    if disc < 0:
+        return None
+    return (-a + math.sqrt(disc)) / (2 * b)
+
+
+def ergun_dp(u0, eps, h, ar):
+    """Ergun (1952) pressure drop over a packed bed of height h, with the sphericity correction d -> phi d_v."""
+    d = sphericity(ar) * P["dv"]
+    dpdz = 150 * P["mu"] * u0 * (1 - eps) ** 2 / (eps ** 3 * d * d) + 1.75 * P["rhof"] * u0 * u0 * (1 - eps) / (eps ** 3 * d)
+    return dpdz * h
+
+
+def sphericity(ar):
+    """Wadell sphericity of a spheroid of aspect ratio ar (closed-form surface)."""
+    if abs(ar - 1) < 1e-12:
+        return 1.0
+    r = 1.0 / ar ** (1.0 / 3.0)  # equatorial radius of a volume-equivalent spheroid of unit equivalent radius
+    a = ar * r
+    if ar < 1:
+        e = math.sqrt(1 - a * a / (r * r))
+        S = 2 * math.pi * r * r * (1 + (1 - e * e) / e * math.atanh(e))
+    else:
+        e = math.sqrt(1 - r * r / (a * a))
+        S = 2 * math.pi * r * r * (1 + a / (r * e) * math.asin(e))
+    return 4 * math.pi / S
+
+
+def rz_fit(args, rows):
+    pts = [(r["U0"], r["eps"]) for r in rows if r["dpW"] >= 0.95 and r["eps"] < 0.95]
+    if len(pts) < 2:
+        return None
+    tool = os.environ.get("FLUIDBED_TOOL") or os.path.join(os.path.dirname(
+        args.lmp or os.environ.get("FLUIDBED_LMP") or os.path.join(repo, "build", "lmp")), "fluidbed-tool")
+    f = os.path.join(args.out, ".rz.tmp")
+    with open(f, "w") as fh:
+        fh.write("U0,eps\n")
+        for u, e in pts:
+            fh.write("%.8g,%.8g\n" % (u, e))
+    try:
+        out = subprocess.run([tool, "rz", f], check=True, capture_output=True, text=True).stdout
+        js = json.loads(out)
+    except (OSError, subprocess.CalledProcessError, ValueError):
+        return None
+    finally:
+        os.remove(f)
+    fit = js.get("fit", js)
+    return dict(Ue=fit.get("U_e", fit.get("Ue")), n=fit.get("n"), points=len(pts))
+
+
+def analyse(args):
+    rows = []
+    for ar in args.ars:
+        for u0 in args.u0s:
+            r = reduce_run(args, ar, u0)
+            if r:
+                rows.append(r)
+    if not rows:
+        log("nothing to analyse in %s" % args.out)
+        return
+    keys = list(rows[0].keys())
+    with open(os.path.join(args.out, "runs.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, keys)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("%.6g" % v if isinstance(v, float) else v) for k, v in r.items()})
+    summary = []
+    for ar in args.ars:
+        rs = sorted([r for r in rows if r["AR"] == ar], key=lambda r: r["U0"])
+        if not rs:
+            continue
+        umf = umf_from_curve([(r["U0"], r["dpW"]) for r in rs])
+        fl = [r for r in rs if r["dpW"] >= 0.95]
+        utran = max(fl, key=lambda r: r["dpW_sd"])["U0"] if len(fl) >= 3 else None
+        rz = rz_fit(args, rs)
+        summary.append(dict(AR=ar, npart=args.npart, runs=len(rs), Umf=umf, Utran=utran,
+                            Utran_over_Umf=(utran / umf if utran and umf else None),
+                            thesis_Utran_over_Umf=THESIS["Utran_over_Umf"].get(ar),
+                            RZ_Ue=rz["Ue"] if rz else None, RZ_n=rz["n"] if rz else None,
+                            theta_lowest_U=rs[0]["theta"], sphericity=sphericity(ar)))
+    with open(os.path.join(args.out, "summary.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, list(summary[0].keys()))
+        w.writeheader()
+        for s in summary:
+            w.writerow({k: ("%.5g" % v if isinstance(v, float) else ("" if v is None else v)) for k, v in s.items()})
+    for r in rows:
+        log("RESULT AR %g U0 %g dpW %.5f eps %.5f theta %.3f dpW_sd %.5f h_bed %.5f" % (
+            r["AR"], r["U0"], r["dpW"], r["eps"], r["theta"], r["dpW_sd"], r["h_bed"]))
+    if args.ci:
+        ci_log(args, rows)
+    for s in summary:
+        log("AR %-5s runs %2d  U_mf %s  U_tran %s  U_tran/U_mf %s (thesis %s)  RZ U_e %s n %s" % (
+            ar_label(s["AR"]), s["runs"], fmtn(s["Umf"]), fmtn(s["Utran"]), fmtn(s["Utran_over_Umf"]),
+            fmtn(s["thesis_Utran_over_Umf"]), fmtn(s["RZ_Ue"]), fmtn(s["RZ_n"])))
+    plots(args, rows, summary)
+    publish(args)
+
+
+def publish(args):
+    """Copy the small results (CSV, plots, time series, profiles) to results/<out name>/ (committed);
+    output/ keeps the dumps and restart files (git-ignored)."""
+    if args.ci or args.no_publish:
+        return
+    dest = os.path.join(here, "results", os.path.basename(args.out))
+    os.makedirs(dest, exist_ok=True)
+    import shutil
+    for f in glob.glob(os.path.join(args.out, "*.csv")) + glob.glob(os.path.join(args.out, "*.png")) + \
+            glob.glob(os.path.join(args.out, "log.pour.*")):
+        shutil.copy2(f, dest)
+    for d in glob.glob(os.path.join(args.out, "AR*.U*")):
+        sub = os.path.join(dest, os.path.basename(d))
+        os.makedirs(sub, exist_ok=True)
+        for f in ("run.series.txt", "run.profile.txt", "run.orient.txt", "wall.txt", "DONE"):
+            if os.path.exists(os.path.join(d, f)):
+                shutil.copy2(os.path.join(d, f), sub)
+
+
+def ci_log(args, rows):
+    """The CI run as one log in LAMMPS' log.<date>.<input>.g++.<np> convention: the RESULT lines, then the
+    LAMMPS logs of the pours and runs. A copy in reference/ is the regression guard of the test suite."""
+    name = "log.%s.spheroid-fluidization-ci.g++.%d" % (time.strftime("%d%b%y"), args.np)
+    with open(os.path.join(args.out, name), "w") as f:
+        f.write("# examples/spheroid-fluidization/study.py --ci --np %d (%s)\n" % (args.np, time.strftime("%Y-%m-%d")))
+        for r in rows:
+            f.write("RESULT AR %g U0 %g dpW %.5f eps %.5f theta %.3f dpW_sd %.5f h_bed %.5f\n" % (
+                r["AR"], r["U0"], r["dpW"], r["eps"], r["theta"], r["dpW_sd"], r["h_bed"]))
+        for ar in args.ars:
+            logs = [os.path.join(args.out, "log.pour.AR%s.N%d" % (ar_label(ar), args.npart))]
+            for u0 in args.u0s:
+                logs += sorted(glob.glob(os.path.join(args.out, run_label(ar, u0), "log.*")))
+            for lg in logs:
+                if os.path.exists(lg):
+                    f.write("\n# ---- %s\n" % os.path.relpath(lg, args.out))
+                    f.write(open(lg).read())
+
+
+def fmtn(v):
+    return "-" if v is None else "%.4g" % v
+
+
+def plots(args, rows, summary):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        log("matplotlib missing: no plots")
+        return
+    fig, ax = plt.subplots(2, 2, figsize=(11, 8))
+    for ar in args.ars:
+        rs = sorted([r for r in rows if r["AR"] == ar], key=lambda r: r["U0"])
+        if not rs:
+            continue
+        u = [r["U0"] for r in rs]
+        ax[0][0].plot(u, [r["dpW"] for r in rs], "o-", label="AR %s" % ar_label(ar))
+        ax[0][1].plot(u, [r["dpW_sd"] for r in rs], "o-", label="AR %s" % ar_label(ar))
+        ax[1][0].plot(u, [r["eps"] for r in rs], "o-", label="AR %s" % ar_label(ar))
+        ax[1][1].plot(u, [r["theta"] for r in rs], "o-", label="AR %s" % ar_label(ar))
+    for a, yl in zip([ax[0][0], ax[0][1], ax[1][0], ax[1][1]],
+                     ["dp / W (Fig. 4-5)", "sd(dp / W) (Fig. 4-3d)", "bed voidage (Fig. 4-10)",
+                      "mean orientation angle, deg (Fig. 4-16)"]):
+        a.set_xlabel("U0 (m/s)")
+        a.set_ylabel(yl)
+        a.grid(alpha=0.3)
+    ax[0][0].legend(fontsize=8)
+    fig.suptitle("Spheroid fluidization, N = %d (examples/spheroid-fluidization)" % args.npart)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "fluidization.png"), dpi=110)
+    s = [x for x in summary if x["Umf"]]
+    if s:
+        fig, ax = plt.subplots(figsize=(5, 4))
+        ax.plot([x["AR"] for x in s], [x["Umf"] for x in s], "o-")
+        ax.set_xscale("log")
+        ax.set_xlabel("aspect ratio")
+        ax.set_ylabel("U_mf (m/s) (Fig. 4-6)")
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(os.path.join(args.out, "umf_vs_ar.png"), dpi=110)
+
+
+def estimate(args):
+    total = 0.0
+    for ar in args.ars:
+        rate = RATE[1.0] if ar == 1.0 else RATE["spheroid"]
+        per_s = args.npart / args.dt / rate
+        for u0 in args.u0s:
+            total += per_s * args.tmax
+    log("%d runs, N = %d, at most %.1f h on one core (tmax %.1f s each; steady runs stop earlier)" % (
+        len(args.ars) * len(args.u0s), args.npart, total / 3600, args.tmax))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--ar", default=",".join(str(a) for a in AR_ALL))
+    ap.add_argument("--u0", default=",".join(str(u) for u in U0_DEFAULT))
+    ap.add_argument("--full", action="store_true", help="the thesis' 4500 particles (default: 1125, the quick mode)")
+    ap.add_argument("--npart", type=int, default=None)
+    ap.add_argument("--out", default=None)
+    ap.add_argument("--dt", type=float, default=1.0e-5)
+    ap.add_argument("--every", type=int, default=50)
+    ap.add_argument("--mapping", default="kernel 7.1e-3")
+    ap.add_argument("--tmin", type=float, default=1.0)
+    ap.add_argument("--tmax", type=float, default=8.0)
+    ap.add_argument("--chunk", type=float, default=0.5)
+    ap.add_argument("--window", type=float, default=0.5)
+    ap.add_argument("--steady", type=float, default=0.01)
+    ap.add_argument("--ndump", type=int, default=50000)
+    ap.add_argument("--ncheck", type=int, default=20000)
+    ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--budget", type=float, default=0, help="stop after this many wall seconds (0: no limit)")
+    ap.add_argument("--lmp", default=None)
+    ap.add_argument("--analyse", action="store_true")
+    ap.add_argument("--no-publish", action="store_true", help="do not copy CSV/plots/series to results/")
+    ap.add_argument("--estimate", action="store_true")
+    ap.add_argument("--ci", action="store_true")
+    args = ap.parse_args()
+    args.ars = [float(a) for a in args.ar.split(",")]
+    args.u0s = [float(u) for u in args.u0.split(",")]
+    if args.ci:
+        args.npart = args.npart or 300
+        args.tmin, args.tmax, args.chunk, args.window = 0.3, 0.3, 0.3, 0.1
+        args.ars, args.u0s = [1.0, 0.5], [0.03, 0.15]
+        args.ndump = 10000
+    args.npart = args.npart or (P["N"] if args.full else 1125)
+    args.out = os.path.abspath(args.out or os.path.join(here, "output", "full" if args.npart == P["N"] else
+                                                        "N%d" % args.npart))
+    os.makedirs(args.out, exist_ok=True)
+    if args.estimate:
+        estimate(args)
+        return
+    if not args.analyse:
+        t0 = time.time()
+        for ar in args.ars:
+            for u0 in args.u0s:
+                if fluidize(args, ar, u0) is None:
+                    analyse(args)
+                    return
+        log("all runs done in %.0f s" % (time.time() - t0))
+    analyse(args)
+
+
+if __name__ == "__main__":
+    main()
