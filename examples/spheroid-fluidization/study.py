@@ -204,6 +204,8 @@ def reduce_run(args, ar, u0):
     dpw = [r[3] / Wb for r in w]
     h = column(w, "h")
     nd = os.path.exists(os.path.join(d, "DONE"))
+    if not nd and not args.include_running:
+        return None
     wall = 0.0
     simt = 0.0
     if os.path.exists(os.path.join(d, "wall.txt")):
@@ -451,6 +453,7 @@ def main():
     ap.add_argument("--budget", type=float, default=0, help="stop after this many wall seconds (0: no limit)")
     ap.add_argument("--lmp", default=None)
     ap.add_argument("--analyse", action="store_true")
+    ap.add_argument("--include-running", action="store_true", help="--analyse: also runs that have not finished")
     ap.add_argument("--no-publish", action="store_true", help="do not copy CSV/plots/series to results/")
     ap.add_argument("--estimate", action="store_true")
     ap.add_argument("--ci", action="store_true")

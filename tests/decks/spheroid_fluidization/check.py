@@ -15,7 +15,9 @@ plots. Checks, against references independent of the code:
   * oblate spheroids poured under gravity lie flat-ish: their mean orientation angle (symmetry axis vs
     z) is well below the 57.3 deg of isotropic orientations;
   * regression guard (not proof): the reduced numbers equal those of the reference log of this rank
-    count (examples/spheroid-fluidization/reference/) within tolerances set by the 1 vs 2 rank spread;
+    count (examples/spheroid-fluidization/reference/) within tolerances of about twice the measured
+    1 vs 2 rank spread (the pour is chaotic: 1 and 2 ranks gave dp/W within 0.024, voidage within
+    0.009, the mean angle of the oblate beds within 4.1 deg);
   * restartability: a second study.py call finds every run finished and runs nothing.
 """
 import csv
@@ -100,9 +102,9 @@ if os.path.exists(ref):
     for key, (dpw, eps, th) in refrows.items():
         if key in rows:
             r = rows[key]
-            checks.close(r["dpW"], dpw, "AR %g U0 %g: dp/W as in the reference log" % key, atol=0.03)
-            checks.close(r["eps"], eps, "AR %g U0 %g: voidage as in the reference log" % key, atol=0.01)
-            checks.close(r["theta"], th, "AR %g U0 %g: mean angle as in the reference log" % key, atol=2.0)
+            checks.close(r["dpW"], dpw, "AR %g U0 %g: dp/W as in the reference log" % key, atol=0.05)
+            checks.close(r["eps"], eps, "AR %g U0 %g: voidage as in the reference log" % key, atol=0.02)
+            checks.close(r["theta"], th, "AR %g U0 %g: mean angle as in the reference log" % key, atol=8.0)
 
 for f in ("runs.csv", "summary.csv", "fluidization.png"):
     checks.true(os.path.exists(os.path.join(out, f)), "%s written" % f)
