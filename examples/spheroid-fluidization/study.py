@@ -15,7 +15,7 @@ fluidized points (fluidbed-tool rz, Fig. 4-11).
 
 Steady state: a run advances in chunks of --chunk s (from its last checkpoint: resumable) and stops
 when t >= --tmin and the mean bed height of the last two windows of --window s differ by less than
---steady (relative), or at --tmax. The averages are over the last window.
+--steady (relative) and their mean orientation angles by less than --steady-theta deg, or at --tmax. The averages are over the last window.
 
   examples/spheroid-fluidization/study.py                   # quick mode: N = 1125, all ARs, default U0
   examples/spheroid-fluidization/study.py --full --ar 1.0,0.28 --u0 0.1,0.251
@@ -115,17 +115,19 @@ def sd(x):
 
 
 def steady(rows, args):
-    """(is steady, t) from the bed height of the last two windows."""
+    """(is steady, t): the mean bed height (relative) and orientation angle (deg) of the last two windows agree."""
     if not rows:
         return False, 0.0
     t = rows[-1][1]
     if t < args.tmin - 1e-9:
         return False, t
-    a = column(window(rows, t - 2 * args.window, t - args.window), "h")
-    b = column(window(rows, t - args.window, t), "h")
-    if len(a) < 3 or len(b) < 3:
+    wa = window(rows, t - 2 * args.window, t - args.window)
+    wb = window(rows, t - args.window, t)
+    if len(wa) < 3 or len(wb) < 3:
         return False, t
-    return abs(mean(b) - mean(a)) <= args.steady * mean(b), t
+    a, b = column(wa, "h"), column(wb, "h")
+    ta, tb = column(wa, "theta"), column(wb, "theta")
+    return abs(mean(b) - mean(a)) <= args.steady * mean(b) and abs(mean(tb) - mean(ta)) <= args.steady_theta, t
 
 
 def latest_checkpoint(d, label):
@@ -446,7 +448,8 @@ def main():
     ap.add_argument("--tmax", type=float, default=8.0)
     ap.add_argument("--chunk", type=float, default=0.5)
     ap.add_argument("--window", type=float, default=0.5)
-    ap.add_argument("--steady", type=float, default=0.01)
+    ap.add_argument("--steady", type=float, default=0.01, help="relative change of the mean bed height")
+    ap.add_argument("--steady-theta", type=float, default=1.0, help="change of the mean orientation angle, deg")
     ap.add_argument("--ndump", type=int, default=50000)
     ap.add_argument("--ncheck", type=int, default=20000)
     ap.add_argument("--np", type=int, default=1)
