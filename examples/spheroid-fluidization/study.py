@@ -163,7 +163,13 @@ def fluidize(args, ar, u0):
     series = os.path.join(d, label + ".series.txt")
     done = os.path.join(d, "DONE")
     if os.path.exists(done):
-        return d
+        if not args.recheck:
+            return d
+        ok, t = steady(read_series(series), args)
+        if ok or t >= args.tmax - 1e-9:
+            return d
+        log("%s: not steady by the current criterion at t = %.2f s: continuing" % (run_label(ar, u0), t))
+        os.remove(done)
     start = pour(args, ar)
     wall0 = time.time()
     while True:
@@ -455,6 +461,8 @@ def main():
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--budget", type=float, default=0, help="stop after this many wall seconds (0: no limit)")
     ap.add_argument("--lmp", default=None)
+    ap.add_argument("--recheck", action="store_true", help="continue finished runs that the current steadiness "
+                    "criterion does not call steady")
     ap.add_argument("--analyse", action="store_true")
     ap.add_argument("--include-running", action="store_true", help="--analyse: also runs that have not finished")
     ap.add_argument("--no-publish", action="store_true", help="do not copy CSV/plots/series to results/")
