@@ -8,7 +8,8 @@ is steady, and reduce the time series of the steady window to one row per (AR, U
   sd(dp/W)    its standard deviation over the window (the pressure-gradient fluctuation, Fig. 4-3d),
   eps         bed voidage from the particles, 1 - V_s/(A h) with h = 2 <z> (Fig. 4-10),
   theta       mean orientation angle between the symmetry axis and z (Figs. 4-15, 4-16),
-  entrained   particles more than 3 dv above the bed height h (Fig. 4-2).
+  entrained   particles more than 2 dv above the bed top in the last dump (the top: the first 2 dv
+              slab with a solids fraction below 0.05, scanning up from the floor; Fig. 4-2).
 and per AR: U_mf (intersection of the packed-bed branch with dp/W = 1, see README "Methods"),
 U_tran = the U0 of the largest sd(dp/W) (Fig. 4-4), and the Richardson-Zaki U_e and n of the
 fluidized points (fluidbed-tool rz, Fig. 4-11).
@@ -222,11 +223,41 @@ def reduce_run(args, ar, u0):
             wall += c
             simt += b - a
     ergun = ergun_dp(u0, mean(column(w, "eps")), mean(h), ar) / Wb
+    ent, top = entrained_from_dump(d)
     return dict(AR=ar, U0=u0, t_end=t, window=args.window, steady=int(nd), dpW=mean(dpw), dpW_sd=sd(dpw),
                 dpW_ergun=ergun, dp_over_ergun=mean(dpw) / ergun,
                 eps=mean(column(w, "eps")), eps_sd=sd(column(w, "eps")), h_bed=mean(h), theta=mean(column(w, "theta")),
-                entrained=mean(column(w, "nent")), contacts=mean(column(w, "contacts")),
+                entrained=ent, bed_top=top, above_h_3dv=mean(column(w, "nent")), contacts=mean(column(w, "contacts")),
                 wall_per_sim_s=(wall / simt if simt > 0 else float("nan")), npart=args.npart)
+
+
+def entrained_from_dump(d, slab=2.0, phi_min=0.05):
+    """Particles in the freeboard of the last dump of a run: scanning slabs of `slab` dv upward from the
+    floor, the bed ends at the first slab whose solids fraction is below phi_min; the particles above
+    that slab (more than `slab` dv above the bed top: not the rough surface) are entrained (thesis Fig. 4-2). Returns (count, bed top) or (nan, nan) without a dump."""
+    dumps = glob.glob(os.path.join(d, "run.dump.*"))
+    if not dumps:
+        return float("nan"), float("nan")
+    path = max(dumps, key=lambda p: int(p.rsplit(".", 1)[1]))
+    with open(path) as f:
+        lines = f.read().splitlines()
+    j = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    iz = lines[j].split()[2:].index("z")
+    z = sorted(float(l.split()[iz]) for l in lines[j + 1:] if l.strip())
+    dz = slab * P["dv"]
+    vslab = P["W"] * P["D"] * dz
+    vp = math.pi / 6 * P["dv"] ** 3
+    top = 0.0
+    k = 0
+    while True:
+        n = sum(1 for x in z if top <= x < top + dz)
+        if n * vp / vslab < phi_min:
+            break
+        top += dz
+        k += 1
+        if top > z[-1]:
+            break
+    return float(sum(1 for x in z if x >= top + dz)), top
 
 
 def umf_from_curve(pts):
@@ -337,6 +368,7 @@ def analyse(args):
     for r in rows:
         log("RESULT AR %g U0 %g dpW %.5f eps %.5f theta %.3f dpW_sd %.5f h_bed %.5f" % (
             r["AR"], r["U0"], r["dpW"], r["eps"], r["theta"], r["dpW_sd"], r["h_bed"]))
+    write_markdown(args, rows, summary)
     if args.ci:
         ci_log(args, rows)
     for s in summary:
@@ -364,6 +396,21 @@ def publish(args):
         for f in ("run.series.txt", "run.profile.txt", "run.orient.txt", "wall.txt", "DONE"):
             if os.path.exists(os.path.join(d, f)):
                 shutil.copy2(os.path.join(d, f), sub)
+
+
+def write_markdown(args, rows, summary):
+    """tables.md: the per-run and per-AR tables for examples/RESULTS.md"""
+    with open(os.path.join(args.out, "tables.md"), "w") as f:
+        f.write("    AR    U0 m/s  t_end s  dp/W    sd(dp/W)  dp/Ergun  eps     h_bed m  theta deg  entrained  wall s/sim s\n")
+        for r in rows:
+            f.write("    %-5s %-7g %-8.2f %-7.3f %-9.4f %-9.3f %-7.3f %-8.3f %-10.1f %-10.1f %.0f\n" % (
+                ar_label(r["AR"]), r["U0"], r["t_end"], r["dpW"], r["dpW_sd"], r["dp_over_ergun"], r["eps"], r["h_bed"],
+                r["theta"], r["entrained"], r["wall_per_sim_s"]))
+        f.write("\n    AR    sphericity  U_mf m/s  U_tran m/s  U_tran/U_mf (thesis)  RZ U_e m/s  RZ n\n")
+        for x in summary:
+            f.write("    %-5s %-11.3f %-9s %-11s %-21s %-11s %s\n" % (
+                ar_label(x["AR"]), x["sphericity"], fmtn(x["Umf"]), fmtn(x["Utran"]),
+                "%s (%s)" % (fmtn(x["Utran_over_Umf"]), fmtn(x["thesis_Utran_over_Umf"])), fmtn(x["RZ_Ue"]), fmtn(x["RZ_n"])))
 
 
 def ci_log(args, rows):
