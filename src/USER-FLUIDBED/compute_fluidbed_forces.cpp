@@ -44,7 +44,7 @@ static bool is_keyword(const char *a)
 
 ComputeFluidbedForces::ComputeFluidbedForces(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), drag(nullptr), gravity(nullptr), walls_given(false), store(nullptr),
-    species_by_group(false), ratio_num(1), ratio_den(0), nmax(0), rows(nullptr), sums(1), rows_record(-1)
+    species(lmp, STYLE, FluidbedSpeciesMap::Wording::Forces), ratio_num(1), ratio_den(0), nmax(0), rows(nullptr), sums(1), rows_record(-1)
 {
   if (narg < 4 || is_keyword(arg[3]))
     error->all(FLERR, "Illegal compute fluidbed/forces command: the first argument is the ID of the fix "
@@ -55,42 +55,7 @@ ComputeFluidbedForces::ComputeFluidbedForces(LAMMPS *lmp, int narg, char **arg) 
   while (iarg < narg) {
     const std::string kw = arg[iarg];
     if (kw == "species") {
-      if (iarg + 1 >= narg) error->all(FLERR, "{}: species needs 'types T ...' or 'groups G ...'", STYLE);
-      const std::string how = arg[iarg + 1];
-      iarg += 2;
-      species_types.clear();
-      species_groupbit.clear();
-      species_names.clear();
-      if (how == "types") {
-        species_by_group = false;
-        while (iarg < narg && !is_keyword(arg[iarg])) {
-          if (!utils::is_integer(arg[iarg]))
-            error->all(FLERR, "{}: species type {} is not an integer", STYLE, arg[iarg]);
-          const int t = utils::inumeric(FLERR, arg[iarg], false, lmp);
-          if (t < 1 || t > atom->ntypes)
-            error->all(FLERR, "{}: species type {} is not an atom type (1-{})", STYLE, arg[iarg], atom->ntypes);
-          for (int u : species_types)
-            if (u == t) error->all(FLERR, "{}: species overlap: atom type {} is listed twice", STYLE, t);
-          species_types.push_back(t);
-          species_names.push_back(fmt::format("atom type {}", t));
-          iarg++;
-        }
-      } else if (how == "groups") {
-        species_by_group = true;
-        while (iarg < narg && !is_keyword(arg[iarg])) {
-          const int ig = group->find(arg[iarg]);
-          if (ig < 0) error->all(FLERR, "{}: species group {} does not exist", STYLE, arg[iarg]);
-          for (const std::string &n : species_names)
-            if (n == fmt::format("group {}", arg[iarg]))
-              error->all(FLERR, "{}: species overlap: group {} is listed twice", STYLE, arg[iarg]);
-          species_groupbit.push_back(group->bitmask[ig]);
-          species_names.push_back(fmt::format("group {}", arg[iarg]));
-          iarg++;
-        }
-      } else {
-        error->all(FLERR, "{}: species {} must be 'types' or 'groups'", STYLE, how);
-      }
-      if (species_names.empty()) error->all(FLERR, "{}: species {} lists no species", STYLE, how);
+      iarg = species.parse(narg, arg, iarg, is_keyword);
     } else if (kw == "walls") {
       walls_given = true;
       wall_ids.clear();
@@ -112,14 +77,8 @@ ComputeFluidbedForces::ComputeFluidbedForces(LAMMPS *lmp, int narg, char **arg) 
       error->all(FLERR, "Illegal compute fluidbed/forces command: unknown keyword {}", kw);
     }
   }
-  if (species_names.empty())  // default: one species per atom type
-    for (int t = 1; t <= atom->ntypes; t++) {
-      species_types.push_back(t);
-      species_names.push_back(fmt::format("atom type {}", t));
-    }
-  type_species.assign(atom->ntypes + 1, -1);  // atom type -> species (types mode)
-  for (std::size_t s = 0; s < species_types.size(); s++) type_species[species_types[s]] = int(s);
-  const int ns = int(species_names.size());
+  species.use_types_default();  // default: one species per atom type
+  const int ns = species.count();
   if (ratio_given) {
     if (ns < 2) error->all(FLERR, "{}: ratio needs at least two species (there is {})", STYLE, ns);
     if (ratio_num < 0 || ratio_num >= ns || ratio_den < 0 || ratio_den >= ns || ratio_num == ratio_den)
@@ -198,7 +157,8 @@ void ComputeFluidbedForces::init()
   if (force->bond || force->kspace)
     error->warning(FLERR, "{}: the bond and k-space forces are counted in the particle-particle force", STYLE);
   if (strstr(update->integrate_style, "respa")) error->all(FLERR, "{} does not support run_style respa", STYLE);
-  check_species();
+  species.check_no_overlap(groupbit);
+  species.check_populated(groupbit, group->names[igroup]);
   rows_record = -1;
 }
 
@@ -245,47 +205,6 @@ void ComputeFluidbedForces::add_wall(Fix *f)
   }
 }
 
-int ComputeFluidbedForces::species_of(int i) const
-{
-  if (!species_by_group) return type_species[atom->type[i]];  // -1: type in no species
-  // the groups do not overlap (checked in init): the first group of the atom is its species
-  int s = 0;
-  for (const int bit : species_groupbit) {
-    if (atom->mask[i] & bit) return s;
-    s++;
-  }
-  return -1;
-}
-
-void ComputeFluidbedForces::check_species()
-{
-  const int ns = int(species_names.size());
-  std::vector<double> count(ns, 0.0), all(ns, 0.0);
-  int overlap = 0;  // 1 + a * ns + b for the first atom in species groups a < b
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    const int s = species_of(i);
-    if (s < 0) continue;
-    count[s] += 1.0;
-    if (species_by_group && !overlap)
-      for (int b = s + 1; b < ns; b++)
-        if (atom->mask[i] & species_groupbit[b]) {
-          overlap = 1 + s * ns + b;
-          break;
-        }
-  }
-  MPI_Allreduce(count.data(), all.data(), ns, MPI_DOUBLE, MPI_SUM, world);
-  int any = 0;
-  MPI_Allreduce(&overlap, &any, 1, MPI_INT, MPI_MAX, world);
-  if (any)
-    error->all(FLERR, "{}: species overlap: {} and {} share particles", STYLE, species_names[(any - 1) / ns],
-               species_names[(any - 1) % ns]);
-  for (int s = 0; s < ns; s++)
-    if (all[s] == 0.0)
-      error->all(FLERR, "{}: species {} ({}) has no particles in group {}", STYLE, s + 1, species_names[s],
-                 group->names[igroup]);
-}
-
 /* ---------------------------------------------------------------------- */
 
 void ComputeFluidbedForces::fill_rows()
@@ -329,7 +248,7 @@ void ComputeFluidbedForces::fill_rows()
     if (!(m > 0.0)) error->one(FLERR, "{}: atom {} has mass {}", STYLE, atom->tag[i], m);
     const fm::NormalizedRow row = fm::normalized_row(pf, m, g);
     for (int k = 0; k < fm::kRowSize; k++) out[k] = row[k];
-    const int s = species_of(i);
+    const int s = species.of(i);
     if (s >= 0) sums.add(s, row, m * gmag);
   }
 }

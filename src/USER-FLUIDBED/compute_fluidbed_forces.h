@@ -15,6 +15,7 @@ ComputeStyle(fluidbed/forces,ComputeFluidbedForces);
 #define LMP_COMPUTE_FLUIDBED_FORCES_H
 
 #include "compute.h"
+#include "fluidbed_species_map.h"
 
 #include "metrics/force_decomposition.h"
 
@@ -48,13 +49,8 @@ class ComputeFluidbedForces : public Compute {
   std::string store_id;
   class FixFluidbedPairForce *store;
 
-  // species: each atom type of species_types, or each group of species_groupbit
-  bool species_by_group;
-  std::vector<int> species_types;
-  std::vector<int> type_species;  // species of each atom type (-1: none), index 1..ntypes
-  std::vector<int> species_groupbit;
-  std::vector<std::string> species_names;  // as given, for messages
-  int ratio_num, ratio_den;                // 0-based species of the force ratio
+  FluidbedSpeciesMap species;
+  int ratio_num, ratio_den;  // 0-based species of the force ratio
 
   int nmax;
   double **rows;                // per-atom output
@@ -62,8 +58,6 @@ class ComputeFluidbedForces : public Compute {
   std::vector<double> vec;      // global vector
   bigint rows_record;           // the pair-force recording the rows were made from
 
-  int species_of(int i) const;
-  void check_species();
   void find_walls();
   void add_wall(class Fix *f);
   void fill_rows();

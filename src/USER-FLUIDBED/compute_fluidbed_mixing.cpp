@@ -21,8 +21,15 @@
 
 using namespace LAMMPS_NS;
 
+// the keywords of the command (the end of a species list)
+static bool is_keyword(const char *w)
+{
+  return strcmp(w, "species") == 0 || strcmp(w, "nmin") == 0 || strcmp(w, "npart") == 0;
+}
+
 ComputeFluidbedMixing::ComputeFluidbedMixing(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), cchunk(nullptr), species(lmp, "fluidbed/mixing")
+    Compute(lmp, narg, arg), cchunk(nullptr), species(lmp, "Compute fluidbed/mixing", FluidbedSpeciesMap::Wording::Binary),
+    shapes(lmp, "Compute fluidbed/mixing")
 {
   if (narg < 4)
     error->all(FLERR, "Illegal compute fluidbed/mixing command: expected 'compute ID group fluidbed/mixing "
@@ -36,7 +43,7 @@ ComputeFluidbedMixing::ComputeFluidbedMixing(LAMMPS *lmp, int narg, char **arg) 
   while (iarg < narg) {
     const std::string kw = arg[iarg];
     if (kw == "species") {
-      iarg = species.parse(narg, arg, iarg);
+      iarg = species.parse(narg, arg, iarg, is_keyword);
     } else if (kw == "nmin") {
       if (iarg + 2 > narg) error->all(FLERR, "Compute fluidbed/mixing: missing value for 'nmin'");
       options.min_count = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -54,9 +61,7 @@ ComputeFluidbedMixing::ComputeFluidbedMixing(LAMMPS *lmp, int narg, char **arg) 
       error->all(FLERR, "Compute fluidbed/mixing: unknown keyword '{}'", kw);
     }
   }
-  if (!species.given())
-    error->all(FLERR, "Compute fluidbed/mixing: the two species must be given ('species types T1 T2' or "
-                      "'species groups G1 G2')");
+  species.require_given();
   vector = new double[NVECTOR]();
 }
 
@@ -77,7 +82,9 @@ void ComputeFluidbedMixing::init()
   if (!cchunk || cchunk->ncoord < 2)
     error->all(FLERR, "Compute fluidbed/mixing: chunk compute {} must bin space with bin/2d or bin/3d (samples "
                       "of the bed), not by molecule, type, slabs or other per-atom values", idchunk);
-  species.check(groupbit, group->names[igroup]);
+  shapes.require_sizes(" for the particle volumes");
+  species.check_no_overlap(groupbit);
+  species.check_populated(groupbit, group->names[igroup]);
 }
 
 void ComputeFluidbedMixing::evaluate()
@@ -94,7 +101,7 @@ void ComputeFluidbedMixing::evaluate()
     const int s = species.of(i);
     if (s < 0) continue;
     const size_t k = 3 * static_cast<size_t>(ichunk[i] - 1);
-    local[k + s] += species.volume(i);
+    local[k + s] += shapes.volume(i);
     local[k + 2] += 1.0;
   }
   MPI_Allreduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_DOUBLE, MPI_SUM, world);

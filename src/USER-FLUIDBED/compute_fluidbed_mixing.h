@@ -14,7 +14,8 @@ ComputeStyle(fluidbed/mixing,ComputeFluidbedMixing);
 
 #include "compute.h"
 
-#include "fluidbed_analysis_atoms.h"
+#include "fluidbed_particle_geometry.h"
+#include "fluidbed_species_map.h"
 #include "metrics/lacey_mixing.h"
 
 #include <string>
@@ -36,7 +37,8 @@ class ComputeFluidbedMixing : public Compute {
  private:
   std::string idchunk;
   class ComputeChunkAtom *cchunk;
-  FluidbedBinarySpecies species;
+  FluidbedSpeciesMap species;        // the two species (exactly two)
+  FluidbedParticleGeometry shapes;  // particle volumes
   fluidbed::metrics::LaceyOptions options;
   fluidbed::metrics::LaceyResult result;
   std::vector<double> local, global;

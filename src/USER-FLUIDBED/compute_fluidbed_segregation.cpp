@@ -26,10 +26,19 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
+
+// the keywords of the command (the end of a species list)
+static bool is_keyword(const char *w)
+{
+  for (const char *k : {"species", "axis", "bottom", "top", "bins", "bed", "entrain", "purity", "orient"})
+    if (strcmp(w, k) == 0) return true;
+  return false;
+}
 namespace mx = fluidbed::metrics;
 
 ComputeFluidbedSegregation::ComputeFluidbedSegregation(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), species(lmp, "fluidbed/segregation"), axis(2), bottom_set(0), top_set(0),
+    Compute(lmp, narg, arg), species(lmp, "Compute fluidbed/segregation", FluidbedSpeciesMap::Wording::Binary),
+    shapes(lmp, "Compute fluidbed/segregation"), axis(2), bottom_set(0), top_set(0),
     gap_set(0), bottom_user(0.0), top_user(0.0), cshape(nullptr)
 {
   vector_flag = array_flag = 1;
@@ -45,7 +54,7 @@ ComputeFluidbedSegregation::ComputeFluidbedSegregation(LAMMPS *lmp, int narg, ch
   while (iarg < narg) {
     const std::string kw = arg[iarg];
     if (kw == "species") {
-      iarg = species.parse(narg, arg, iarg);
+      iarg = species.parse(narg, arg, iarg, is_keyword);
       continue;
     }
     if (kw == "axis") {
@@ -86,9 +95,7 @@ ComputeFluidbedSegregation::ComputeFluidbedSegregation(LAMMPS *lmp, int narg, ch
     }
     iarg += 2;
   }
-  if (!species.given())
-    error->all(FLERR, "Compute fluidbed/segregation: the two species must be given ('species types T1 T2' or "
-                      "'species groups G1 G2')");
+  species.require_given();
   if (bottom_set && top_set && !(top_user > bottom_user))
     error->all(FLERR, "Compute fluidbed/segregation: top {} must lie above bottom {}", top_user, bottom_user);
   size_array_rows = options.nbins;
@@ -105,7 +112,9 @@ ComputeFluidbedSegregation::~ComputeFluidbedSegregation()
 void ComputeFluidbedSegregation::init()
 {
   if (domain->dimension != 3) error->all(FLERR, "Compute fluidbed/segregation requires a 3d simulation");
-  species.check(groupbit, group->names[igroup]);
+  shapes.require_sizes(" for the particle volumes");
+  species.check_no_overlap(groupbit);
+  species.check_populated(groupbit, group->names[igroup]);
   cshape = nullptr;
   if (!idshape.empty()) {
     const int icompute = modify->find_compute(idshape);
@@ -137,7 +146,7 @@ void ComputeFluidbedSegregation::evaluate()
     if (!(atom->mask[i] & groupbit)) continue;
     const int s = species.of(i);
     if (s < 0) continue;
-    const double v = species.volume(i);
+    const double v = shapes.volume(i);
     dmax = std::max(dmax, std::cbrt(6.0 * v / MathConst::MY_PI));
     mine.push_back(atom->x[i][axis] - bottom);
     mine.push_back(v);

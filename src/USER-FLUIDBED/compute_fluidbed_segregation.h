@@ -15,7 +15,8 @@ ComputeStyle(fluidbed/segregation,ComputeFluidbedSegregation);
 
 #include "compute.h"
 
-#include "fluidbed_analysis_atoms.h"
+#include "fluidbed_particle_geometry.h"
+#include "fluidbed_species_map.h"
 #include "metrics/segregation_metrics.h"
 
 #include <string>
@@ -41,7 +42,8 @@ class ComputeFluidbedSegregation : public Compute {
   enum { A_Z, A_PHI1, A_PHI2, A_PHI, A_X1, A_THETA1, A_THETA2, A_N1, A_N2, NCOLS };
 
  private:
-  FluidbedBinarySpecies species;
+  FluidbedSpeciesMap species;        // the two species (exactly two)
+  FluidbedParticleGeometry shapes;  // particle volumes
   fluidbed::metrics::SegregationOptions options;
   int axis;
   int bottom_set, top_set, gap_set;

@@ -21,12 +21,10 @@
 
 #include "fix_fluidbed_cfd.h"
 
-#include "fix_fluidbed_drag.h"
 #include "fluidbed_mpi_halo.h"
 #include "fluidbed_rank_error.h"
 
 #include "atom.h"
-#include "atom_vec_ellipsoid.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -59,7 +57,7 @@ enum { A_Z, A_EPS, A_PTOT, A_PDYN, A_UZ, A_NCOLS };
 /* ---------------------------------------------------------------------- */
 
 FixFluidbedCFD::FixFluidbedCFD(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), halo_user(0), turbulence(0), drag(nullptr), every(1), u0_const(0.0), u0_var(nullptr), u0_ivar(-1), u0_now(0.0),
+    Fix(lmp, narg, arg), halo_user(0), turbulence(0), coupled(nullptr), shapes(lmp, "Fix fluidbed/cfd"), every(1), u0_const(0.0), u0_var(nullptr), u0_ivar(-1), u0_now(0.0),
     bed_threshold(0.99), last_solve_step(-1), nspecies(0), floored(0), entrained(0.0),
     fluid_reaction{0.0, 0.0, 0.0}, warned_cfl(0), warned_visc(0), out_dp_dyn(0.0), out_bed_eps(1.0),
     cached_nlocal(0), vtk_every(0), vtk_nsum(0)
@@ -281,22 +279,27 @@ int FixFluidbedCFD::setmask()
   return 0;  // driven by fix fluidbed/drag
 }
 
-void FixFluidbedCFD::register_drag(FixFluidbedDrag *d)
+void FixFluidbedCFD::attach(FluidbedCoupledParticles *p)
 {
-  if (d && drag && d != drag)
+  if (p && coupled && p != coupled)
     error->all(FLERR, "Fix fluidbed/cfd {}: only one fix fluidbed/drag may use a fluid grid", id);
-  drag = d;
+  coupled = p;
+}
+
+void FixFluidbedCFD::detach(FluidbedCoupledParticles *p)
+{
+  if (p == coupled) coupled = nullptr;
 }
 
 void FixFluidbedCFD::init()
 {
-  if (!drag) {
+  if (!coupled) {
     for (int i = 0; i < modify->nfix; i++) {
-      auto *d = dynamic_cast<FixFluidbedDrag *>(modify->fix[i]);
-      if (d && d->cfd_fix_id() == id)
+      auto *d = dynamic_cast<FluidbedCoupledParticles *>(modify->fix[i]);
+      if (d && d->grid_id() == id)
         error->all(FLERR, "Fix fluidbed/cfd {} was defined again after fix fluidbed/drag {} that uses it: the drag "
                    "fix is bound to the grid it was created with; unfix {} and define it again after the new grid",
-                   id, d->id, d->id);
+                   id, d->coupling_id(), d->coupling_id());
     }
     error->all(FLERR, "Fix fluidbed/cfd {} has no fix fluidbed/drag using it (the drag fix is required)", id);
   }
@@ -367,18 +370,10 @@ void FixFluidbedCFD::check_box_fixed()
 // cross cell faces. Warn with the numbers; refuse cells smaller than a particle.
 void FixFluidbedCFD::check_cell_size()
 {
-  if (mapping.kind == fl::Mapping::Kernel || !drag) return;
+  if (mapping.kind == fl::Mapping::Kernel || !coupled) return;
   double vmax = 0.0;
-  auto *avec = dynamic_cast<AtomVecEllipsoid *>(atom->style_match("ellipsoid"));
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (drag->species_of(i) < 0) continue;
-    if (avec && atom->ellipsoid && atom->ellipsoid[i] >= 0) {
-      const double *sh = avec->bonus[atom->ellipsoid[i]].shape;
-      vmax = std::max(vmax, 4.0 / 3.0 * M_PI * sh[0] * sh[1] * sh[2]);
-    } else if (atom->radius_flag) {
-      vmax = std::max(vmax, 4.0 / 3.0 * M_PI * std::pow(atom->radius[i], 3));
-    }
-  }
+  for (int i = 0; i < atom->nlocal; i++)
+    if (coupled->species_of(i) >= 0) vmax = std::max(vmax, shapes.volume(i));
   double all = 0.0;
   MPI_Allreduce(&vmax, &all, 1, MPI_DOUBLE, MPI_MAX, world);
   if (!(all > 0.0)) return;
@@ -425,16 +420,7 @@ std::array<int, 3> FixFluidbedCFD::halo_width()
   if (halo_user > 0) return {{halo_user, halo_user, halo_user}};
   // reach of one particle's mapping beyond its centre
   double rmax = 0.0;
-  const int nlocal = atom->nlocal;
-  auto *avec = dynamic_cast<AtomVecEllipsoid *>(atom->style_match("ellipsoid"));
-  for (int i = 0; i < nlocal; i++) {
-    if (avec && atom->ellipsoid && atom->ellipsoid[i] >= 0) {
-      const double *sh = avec->bonus[atom->ellipsoid[i]].shape;
-      rmax = std::max(rmax, std::max(sh[0], std::max(sh[1], sh[2])));
-    } else if (atom->radius) {
-      rmax = std::max(rmax, atom->radius[i]);
-    }
-  }
+  for (int i = 0; i < atom->nlocal; i++) rmax = std::max(rmax, shapes.bounding_radius(i));
   double all = 0.0;
   MPI_Allreduce(&rmax, &all, 1, MPI_DOUBLE, MPI_MAX, world);
   double reach = 0.0;
@@ -582,11 +568,10 @@ void FixFluidbedCFD::map_atom(int i, const double *x, const FluidbedParticleGeom
   }
 }
 
-void FixFluidbedCFD::deposit_particles(FixFluidbedDrag *d)
+void FixFluidbedCFD::deposit_particles()
 {
-  drag = d;
   const std::size_t nc = block.size();
-  nspecies = drag->nspecies();
+  nspecies = coupled->nspecies();
   const int ns = nspecies;
   solids.assign(nc, 0.0);
   for (auto *v : {&species_phi, &species_invdv, &species_invdp}) {
@@ -601,7 +586,7 @@ void FixFluidbedCFD::deposit_particles(FixFluidbedDrag *d)
   double moment[3] = {0.0, 0.0, 0.0};  // coupled particles below the outlet: count, sum V, sum V (z - z_lo)
   for (int i = 0; i < nlocal; i++) {
     woff[i] = int(wlist.size());
-    const int s = drag->species_of(i);
+    const int s = coupled->species_of(i);
     if (s < 0) continue;
     if (x[i][2] >= grid.hi(2)) {
       nentr += 1.0;
@@ -616,7 +601,7 @@ void FixFluidbedCFD::deposit_particles(FixFluidbedDrag *d)
       }
     if (outside) continue;
     FluidbedParticleGeom g;
-    drag->geometry(i, g);
+    coupled->geometry(i, g);
     map_atom(i, x[i], g, scratch);
     moment[0] += 1.0;
     moment[1] += g.volume;
@@ -667,7 +652,7 @@ bool FixFluidbedCFD::local_fluid(int i, const double *x, FluidbedLocalFluid &out
   } else {
     if (x[2] >= grid.hi(2)) return false;
     FluidbedParticleGeom g;
-    drag->geometry(i, g);
+    coupled->geometry(i, g);
     map_atom(i, x, g, scratch);
     if (scratch.empty()) return false;  // beyond the halo: raise_errors() stops the run
     w = scratch.data();
@@ -703,9 +688,8 @@ bool FixFluidbedCFD::local_fluid(int i, const double *x, FluidbedLocalFluid &out
   return true;
 }
 
-void FixFluidbedCFD::solve_fluid(FixFluidbedDrag *d, const double *kcoef)
+void FixFluidbedCFD::solve_fluid(const double *kcoef)
 {
-  drag = d;
   fl::FluidSolver &S = *solver;
   std::fill(S.beta.begin(), S.beta.end(), 0.0);
   for (int m = 0; m < 3; m++) std::fill(S.source[m].begin(), S.source[m].end(), 0.0);

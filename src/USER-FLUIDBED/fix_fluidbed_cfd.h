@@ -13,9 +13,10 @@ FixStyle(fluidbed/cfd,FixFluidbedCFD);
 #define LMP_FIX_FLUIDBED_CFD_H
 
 #include "fix.h"
+#include "fluidbed_coupling.h"
+#include "fluidbed_particle_geometry.h"
 #include "fluidbed_rank_error.h"
 
-#include "drag/drag_law.h"
 #include "fluid/block.h"
 #include "fluid/fluid_solver.h"
 #include "fluid/turbulence_k_epsilon.h"
@@ -29,17 +30,7 @@ FixStyle(fluidbed/cfd,FixFluidbedCFD);
 
 namespace LAMMPS_NS {
 
-class FixFluidbedDrag;
-struct FluidbedParticleGeom;
-
-// What the fluid grid tells about the fluid around one particle (weighted average over the particle's cells).
-struct FluidbedLocalFluid {
-  double eps = 1.0;        // voidage
-  double u[3] = {0, 0, 0}; // interstitial fluid velocity
-  double gradp[3] = {0, 0, 0};  // gradient of the TOTAL pressure (dynamic + hydrostatic)
-  fluidbed::drag::Mixture mix;  // species volume fractions and diameters (species with phi > 0 only)
-};
-
+// The grid knows the coupled particles only through FluidbedCoupledParticles (fluidbed_coupling.h).
 class FixFluidbedCFD : public Fix {
  public:
   FixFluidbedCFD(class LAMMPS *, int, char **);
@@ -53,10 +44,13 @@ class FixFluidbedCFD : public Fix {
   double memory_usage() override;
 
   // ---- coupling interface used by fix fluidbed/drag (one drag fix per grid)
+  // the particles coupled to this grid (one set); detach: only if p is the attached one
+  void attach(FluidbedCoupledParticles *p);
+  void detach(FluidbedCoupledParticles *p);
   // Deposit porosity and species fields of the current particle configuration (all ranks).
-  void deposit_particles(FixFluidbedDrag *drag);
+  void deposit_particles();
   // Deposit the momentum-exchange coefficients K_i (and K_i v_i) and advance the fluid by one fluid step.
-  void solve_fluid(FixFluidbedDrag *drag, const double *kcoef);
+  void solve_fluid(const double *kcoef);
   // Local fluid around owned atom i; use_cache: reuse the weights of the last deposit (same step).
   // Returns false when the particle is above the outlet (entrained): it then feels no fluid force.
   bool local_fluid(int i, const double *x, FluidbedLocalFluid &out, bool use_cache);
@@ -67,7 +61,6 @@ class FixFluidbedCFD : public Fix {
   int coupling_interval() const { return every; }
   double fluid_viscosity() const { return params.mu; }
   double gravity() const { return params.gravity; }
-  void register_drag(FixFluidbedDrag *d);
 
  private:
   fluidbed::fluid::Grid grid;
@@ -83,7 +76,8 @@ class FixFluidbedCFD : public Fix {
   fluidbed::fluid::KEpsilonParams kparams;
   std::unique_ptr<fluidbed::fluid::KEpsilon> kepsilon;
   fluidbed::fluid::StepReport report;
-  FixFluidbedDrag *drag;
+  FluidbedCoupledParticles *coupled;  // the coupled particles (fix fluidbed/drag)
+  FluidbedParticleGeometry shapes;   // particle sizes for the halo width and the cell-size check
   int every;
   double u0_const;
   char *u0_var;

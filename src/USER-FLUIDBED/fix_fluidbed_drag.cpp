@@ -20,11 +20,9 @@
 #include "drag/pressure_gradient_force.h"
 
 #include "atom.h"
-#include "atom_vec_ellipsoid.h"
 #include "comm.h"
 #include "error.h"
 #include "group.h"
-#include "math_extra.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
@@ -45,13 +43,13 @@ enum { T_FDX, T_FDY, T_FDZ, T_FPGX, T_FPGY, T_FPGZ, T_BUOY, T_N, NTOT };
 // per-atom coupling state (persistent): K < 0 marks "not set yet"
 enum { S_K, S_EPS, S_UX, S_UY, S_UZ, S_GX, S_GY, S_GZ, S_RE, S_CD, S_VOL, NSTATE };
 
-static constexpr double MY_PI = 3.14159265358979323846;
 
 /* ---------------------------------------------------------------------- */
 
 FixFluidbedDrag::FixFluidbedDrag(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), cfd(nullptr), species_by_group(0), avec_ellipsoid(nullptr), update_every(0), stability_reported(0), pstate(nullptr),
-    fluidforce(nullptr), nmax_out(0), ilevel_respa(0)
+    Fix(lmp, narg, arg), cfd(nullptr), species(lmp, "Fix fluidbed/drag", FluidbedSpeciesMap::Wording::Drag),
+    shapes(lmp, "Fix fluidbed/drag"), update_every(0), stability_reported(0), pstate(nullptr), fluidforce(nullptr),
+    nmax_out(0), ilevel_respa(0)
 {
   if (narg < 5) error->all(FLERR, "Illegal fix fluidbed/drag command: need the fluidbed/cfd fix ID and a law");
   cfd_id = arg[3];
@@ -64,40 +62,10 @@ FixFluidbedDrag::FixFluidbedDrag(LAMMPS *lmp, int narg, char **arg) :
       law_options[arg[iarg + 1]] = arg[iarg + 2];
       iarg += 3;
     } else if (kw == "species") {
-      if (iarg + 2 >= narg) error->all(FLERR, "Fix fluidbed/drag: species needs 'types T ...' or 'groups G ...'");
-      const std::string how = arg[iarg + 1];
-      iarg += 2;
-      if (how == "types") {
-        species_by_group = 0;
-        while (iarg < narg && utils::is_integer(arg[iarg])) {
-          const int t = utils::inumeric(FLERR, arg[iarg], false, lmp);
-          if (t < 1 || t > atom->ntypes)
-            error->all(FLERR, "Fix fluidbed/drag: species type {} is not an atom type (1-{})", arg[iarg],
-                       atom->ntypes);
-          for (const auto &st : species_types)
-            if (!st.empty() && st[0] == t)
-              error->all(FLERR, "Fix fluidbed/drag: species type {} is listed twice (duplicate)", arg[iarg]);
-          species_types.push_back({t});
-          iarg++;
-        }
-      } else if (how == "groups") {
-        species_by_group = 1;
-        while (iarg < narg && group->find(arg[iarg]) >= 0) {
-          for (const auto &gname : species_group_names)
-            if (gname == arg[iarg])
-              error->all(FLERR, "Fix fluidbed/drag: species group {} is listed twice (duplicate)", arg[iarg]);
-          species_groupbit.push_back(group->bitmask[group->find(arg[iarg])]);
-          species_group_names.emplace_back(arg[iarg]);
-          species_types.push_back({});
-          iarg++;
-        }
-        if (iarg < narg && strcmp(arg[iarg], "option") != 0 && strcmp(arg[iarg], "species") != 0 &&
-            strcmp(arg[iarg], "update") != 0 && strcmp(arg[iarg], "uncoupled") != 0)
-          error->all(FLERR, "Fix fluidbed/drag: species group {} does not exist", arg[iarg]);
-      } else {
-        error->all(FLERR, "Fix fluidbed/drag: species {} must be 'types' or 'groups'", how);
-      }
-      if (species_types.empty()) error->all(FLERR, "Fix fluidbed/drag: species {} lists no species", how);
+      iarg = species.parse(narg, arg, iarg, [](const char *w) {
+        return strcmp(w, "option") == 0 || strcmp(w, "species") == 0 || strcmp(w, "update") == 0 ||
+            strcmp(w, "uncoupled") == 0;
+      });
     } else if (kw == "update") {
       if (iarg + 1 >= narg) error->all(FLERR, "Fix fluidbed/drag: update needs 'coupling' or 'every'");
       const std::string u = arg[iarg + 1];
@@ -116,8 +84,7 @@ FixFluidbedDrag::FixFluidbedDrag(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "Illegal fix fluidbed/drag command: unknown keyword {}", kw);
     }
   }
-  if (species_types.empty())  // default: one species per atom type
-    for (int t = 1; t <= atom->ntypes; t++) species_types.push_back({t});
+  species.use_types_default();  // default: one species per atom type
   try {
     law = drg::make_drag_law(law_name, law_options);
   } catch (drg::DragError &e) {
@@ -151,7 +118,7 @@ FixFluidbedDrag::~FixFluidbedDrag()
   memory->destroy(pstate);
   memory->destroy(fluidforce);
   const int ic = modify->find_fix(cfd_id);
-  if (ic >= 0 && cfd == dynamic_cast<FixFluidbedCFD *>(modify->fix[ic])) cfd->register_drag(nullptr);
+  if (ic >= 0 && cfd == dynamic_cast<FixFluidbedCFD *>(modify->fix[ic])) cfd->detach(this);
 }
 
 void FixFluidbedDrag::post_constructor()
@@ -160,7 +127,7 @@ void FixFluidbedDrag::post_constructor()
   if (ic < 0) error->all(FLERR, "Fix fluidbed/drag: fix fluidbed/cfd {} does not exist", cfd_id);
   cfd = dynamic_cast<FixFluidbedCFD *>(modify->fix[ic]);
   if (!cfd) error->all(FLERR, "Fix fluidbed/drag: fix {} is not a fix fluidbed/cfd", cfd_id);
-  cfd->register_drag(this);
+  cfd->attach(this);
 }
 
 int FixFluidbedDrag::setmask()
@@ -174,13 +141,11 @@ void FixFluidbedDrag::init()
   if (ic < 0) error->all(FLERR, "Fix fluidbed/drag: fix fluidbed/cfd {} does not exist", cfd_id);
   cfd = dynamic_cast<FixFluidbedCFD *>(modify->fix[ic]);
   if (!cfd) error->all(FLERR, "Fix fluidbed/drag: fix {} is not a fix fluidbed/cfd", cfd_id);
-  cfd->register_drag(this);
-  avec_ellipsoid = dynamic_cast<AtomVecEllipsoid *>(atom->style_match("ellipsoid"));
-  if (!avec_ellipsoid && !atom->radius_flag)
-    error->all(FLERR, "Fix fluidbed/drag requires atom style sphere or ellipsoid (or a hybrid of them)");
+  cfd->attach(this);
+  shapes.require_sizes();
   if (!atom->rmass_flag) error->all(FLERR, "Fix fluidbed/drag requires per-atom mass (rmass)");
   if (strstr(update->integrate_style, "respa")) error->all(FLERR, "Fix fluidbed/drag does not support run_style respa");
-  check_species_populated();
+  species.check_populated(groupbit, group->names[igroup]);
   check_coverage();
 }
 
@@ -203,9 +168,7 @@ void FixFluidbedDrag::check_coverage()
     const int s = species_of(i);
     int c = -1;
     if (s < 0) c = 0;
-    if (s >= 0 && species_by_group)
-      for (std::size_t q = s + 1; q < species_groupbit.size(); q++)
-        if (mask[i] & species_groupbit[q]) c = 1;
+    if (species.in_two(i, s)) c = 1;
     if (c >= 0 && (c == 1 || !allow_uncoupled)) {
       if (cnt[c] == 0) first[c] = atom->tag[i];
       cnt[c] += 1.0;
@@ -232,7 +195,7 @@ void FixFluidbedDrag::check_coverage()
                "Fix fluidbed/drag {}: {:.0f} particles of group {} (e.g. atom {}) are in no species, so they would "
                "feel no fluid force and be missing from the porosity: add their {} to 'species', or say "
                "'uncoupled yes' to leave them uncoupled", id, all[0], group->names[igroup], firstall[0],
-               species_by_group ? "groups" : "types");
+               species.by_group() ? "groups" : "types");
   if (all[1] > 0)
     error->all(FLERR, "Fix fluidbed/drag {}: {:.0f} particles (e.g. atom {}) are in two species groups: the species "
                "groups must not overlap", id, all[1], firstall[1]);
@@ -243,79 +206,9 @@ void FixFluidbedDrag::check_coverage()
                "would count twice)", id, all[2], firstall[2], othall >= 0 ? others[othall]->id : "?");
 }
 
-void FixFluidbedDrag::check_species_populated()
-{
-  std::vector<double> count(species_types.size(), 0.0), all(species_types.size(), 0.0);
-  for (int i = 0; i < atom->nlocal; i++) {
-    const int s = species_of(i);
-    if (s >= 0) count[s] += 1.0;
-  }
-  MPI_Allreduce(count.data(), all.data(), int(count.size()), MPI_DOUBLE, MPI_SUM, world);
-  for (std::size_t s = 0; s < all.size(); s++)
-    if (all[s] == 0.0) {
-      if (species_by_group)
-        error->all(FLERR, "Fix fluidbed/drag: species {} (group {}) has no particles in group {}", s + 1,
-                   species_group_names[s], group->names[igroup]);
-      else
-        error->all(FLERR,
-                   "Fix fluidbed/drag: species {} (atom type {}) has no particles in group {}; list the species "
-                   "with 'species types ...'",
-                   s + 1, species_types[s][0], group->names[igroup]);
-    }
-}
-
 int FixFluidbedDrag::species_of(int i) const
 {
-  if (!(atom->mask[i] & groupbit)) return -1;
-  if (species_by_group) {
-    for (std::size_t s = 0; s < species_groupbit.size(); s++)
-      if (atom->mask[i] & species_groupbit[s]) return int(s);
-    return -1;
-  }
-  const int t = atom->type[i];
-  for (std::size_t s = 0; s < species_types.size(); s++)
-    for (int ts : species_types[s])
-      if (ts == t) return int(s);
-  return -1;
-}
-
-void FixFluidbedDrag::geometry(int i, FluidbedParticleGeom &g)
-{
-  geo::Ellipsoid e;
-  geo::Quat q{1.0, 0.0, 0.0, 0.0};
-  const int *ell = avec_ellipsoid ? atom->ellipsoid : nullptr;
-  if (ell && ell[i] >= 0) {
-    const AtomVecEllipsoid::Bonus &b = avec_ellipsoid->bonus[ell[i]];
-    e.semi = {b.shape[0], b.shape[1], b.shape[2]};
-    q = {b.quat[0], b.quat[1], b.quat[2], b.quat[3]};
-    double m[3][3];
-    MathExtra::quat_to_mat(b.quat, m);
-    for (int r = 0; r < 3; r++)
-      for (int c = 0; c < 3; c++) g.rot[3 * r + c] = m[r][c];
-  } else if (atom->radius_flag && atom->radius[i] > 0.0) {
-    // sphere: closed forms, no shape lookup (this runs for every particle every step)
-    const double r = atom->radius[i];
-    for (int k = 0; k < 3; k++) g.semi[k] = r;
-    for (int k = 0; k < 9; k++) g.rot[k] = (k % 4 == 0) ? 1.0 : 0.0;
-    g.volume = 4.0 / 3.0 * MY_PI * r * r * r;
-    g.d_v = g.d_p_vertical = 2.0 * r;
-    g.sphere = true;
-    return;
-  } else {
-    error->one(FLERR, "Fix fluidbed/drag: atom {} has no size (point particle)", atom->tag[i]);
-  }
-  const geo::ShapeInvariants &inv = shape_cache.get(e);
-  for (int k = 0; k < 3; k++) g.semi[k] = e.semi[k];
-  g.volume = inv.volume;
-  g.d_v = inv.equivalent_diameter;
-  g.sphere = inv.sphere;
-  g.sphericity = inv.sphericity;
-  if (inv.sphere) {
-    g.d_p_vertical = g.d_v;
-  } else {
-    const double a = geo::projected_area_body(e, geo::lab_to_body(q, {0.0, 0.0, 1.0}));
-    g.d_p_vertical = std::sqrt(4.0 * a / MY_PI);
-  }
+  return (atom->mask[i] & groupbit) ? species.of(i) : -1;
 }
 
 double FixFluidbedDrag::coefficient(int i, const FluidbedLocalFluid &lf, const FluidbedParticleGeom &g, double *re,
@@ -366,7 +259,7 @@ void FixFluidbedDrag::setup(int /*vflag*/)
 {
   // porosity of the current configuration; no fluid step here (a restarted run continues exactly).
   // Particles with a stored coupling state keep it; new ones are coupled to the current fields.
-  cfd->deposit_particles(this);
+  cfd->deposit_particles();
   sample_fields(true, true);
   apply_forces();
   check_stability();  // (in setup: printed before the thermo header)
@@ -375,7 +268,7 @@ void FixFluidbedDrag::setup(int /*vflag*/)
 void FixFluidbedDrag::post_force(int /*vflag*/)
 {
   if (cfd->coupling_step(update->ntimestep)) {
-    cfd->deposit_particles(this);
+    cfd->deposit_particles();
     // K_i in the pre-solve fluid, handed to the grid (implicit drag) and kept for the force
     FluidbedLocalFluid lf;
     FluidbedParticleGeom g;
@@ -387,7 +280,7 @@ void FixFluidbedDrag::post_force(int /*vflag*/)
       pstate[i][S_K] = kbuf[i] = coefficient(i, lf, g, &pstate[i][S_RE], &pstate[i][S_CD]);
     }
     rank_error.raise(lmp, FLERR);
-    cfd->solve_fluid(this, kbuf.data());
+    cfd->solve_fluid(kbuf.data());
     sample_fields(true, false);  // the new fields at the particles, same weights
   } else if (update_every) {
     sample_fields(false, true);  // fields at the current positions, law re-evaluated

@@ -13,10 +13,12 @@ FixStyle(fluidbed/drag,FixFluidbedDrag);
 #define LMP_FIX_FLUIDBED_DRAG_H
 
 #include "fix.h"
+#include "fluidbed_coupling.h"
+#include "fluidbed_particle_geometry.h"
 #include "fluidbed_rank_error.h"
+#include "fluidbed_species_map.h"
 
 #include "drag/drag_law.h"
-#include "geometry/ellipsoid.h"
 
 #include <memory>
 #include <string>
@@ -25,20 +27,10 @@ FixStyle(fluidbed/drag,FixFluidbedDrag);
 namespace LAMMPS_NS {
 
 class FixFluidbedCFD;
-struct FluidbedLocalFluid;
 
-// geometry of one particle as the coupling needs it
-struct FluidbedParticleGeom {
-  double volume = 0.0;
-  double semi[3] = {0, 0, 0};
-  double rot[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  // body -> lab, row-major
-  double d_v = 0.0;
-  double d_p_vertical = 0.0;  // projected-area diameter for a vertical flow (cell means of the mixture)
-  double sphericity = 1.0;
-  bool sphere = true;
-};
-
-class FixFluidbedDrag : public Fix {
+// The particle side of the coupling: it drives the grid fix (FixFluidbedCFD) and is seen by it only as
+// FluidbedCoupledParticles (fluidbed_coupling.h).
+class FixFluidbedDrag : public Fix, public FluidbedCoupledParticles {
  public:
   FixFluidbedDrag(class LAMMPS *, int, char **);
   ~FixFluidbedDrag() override;
@@ -59,13 +51,12 @@ class FixFluidbedDrag : public Fix {
   int size_restart(int) override;
   int maxsize_restart() override;
 
-  // ---- used by fix fluidbed/cfd
-  int nspecies() const { return int(species_types.size()); }
-  int species_of(int i) const;  // -1: atom not coupled
-  void geometry(int i, FluidbedParticleGeom &g);
-  // momentum-exchange coefficient K (f_d = K (u - v)) of owned atom i in the given local fluid
-  double coefficient(int i, const FluidbedLocalFluid &lf, const FluidbedParticleGeom &g, double *re = nullptr,
-                     double *cd = nullptr);
+  // ---- FluidbedCoupledParticles: what fix fluidbed/cfd sees of the coupled particles
+  const char *coupling_id() const override { return id; }
+  const std::string &grid_id() const override { return cfd_id; }
+  int nspecies() const override { return species.count(); }
+  int species_of(int i) const override;  // -1: atom not coupled
+  void geometry(int i, FluidbedParticleGeom &g) override { shapes.geometry(i, g); }
 
  private:
   std::string cfd_id;
@@ -73,12 +64,8 @@ class FixFluidbedDrag : public Fix {
   std::string law_name;
   fluidbed::drag::Options law_options;
   std::unique_ptr<fluidbed::drag::DragLaw> law;
-  std::vector<std::vector<int>> species_types;  // species s = union of these atom types
-  std::vector<int> species_groupbit;            // or of these groups (when given as groups)
-  std::vector<std::string> species_group_names;
-  int species_by_group;
-  class AtomVecEllipsoid *avec_ellipsoid;
-  fluidbed::geometry::ShapeInvariantsCache shape_cache;
+  FluidbedSpeciesMap species;
+  FluidbedParticleGeometry shapes;
 
   int update_every;     // 1: re-interpolate and re-evaluate the law every step
   int stability_reported;  // the time-step / coupling-interval estimate was printed
@@ -92,17 +79,16 @@ class FixFluidbedDrag : public Fix {
   bigint totals_step;
   int ilevel_respa;
 
+  // momentum-exchange coefficient K (f_d = K (u - v)) of owned atom i in the given local fluid
+  double coefficient(int i, const FluidbedLocalFluid &lf, const FluidbedParticleGeom &g, double *re = nullptr,
+                     double *cd = nullptr);
   void apply_forces();
   void sample_fields(bool cached_weights, bool new_coefficient);
-  void check_species_populated();
   // reliability checks: species cover the group, no particle coupled twice; collective law errors
   int allow_uncoupled = 0;    // 'uncoupled yes': particles of the group in no species get no fluid force
   double stability_dt = 0.0;  // timestep of the last stability report
   FluidbedRankError rank_error;
   void check_coverage();
-
- public:
-  const std::string &cfd_fix_id() const { return cfd_id; }
 };
 
 }    // namespace LAMMPS_NS
