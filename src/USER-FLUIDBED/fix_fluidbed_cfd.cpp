@@ -24,6 +24,9 @@
 #include "fluidbed_mpi_halo.h"
 #include "fluidbed_rank_error.h"
 
+#include "fluid/grid_decomposition.h"
+#include "fluid/restart_layout.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -58,9 +61,9 @@ enum { A_Z, A_EPS, A_PTOT, A_PDYN, A_UZ, A_NCOLS };
 
 FixFluidbedCFD::FixFluidbedCFD(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), halo_user(0), turbulence(0), coupled(nullptr), shapes(lmp, "Fix fluidbed/cfd"), every(1), u0_const(0.0), u0_var(nullptr), u0_ivar(-1), u0_now(0.0),
-    bed_threshold(0.99), last_solve_step(-1), nspecies(0), floored(0), entrained(0.0),
+    bed_threshold(0.99), last_solve_step(-1), floored(0), entrained(0.0),
     fluid_reaction{0.0, 0.0, 0.0}, warned_cfl(0), warned_visc(0), out_dp_dyn(0.0), out_bed_eps(1.0),
-    cached_nlocal(0), vtk_every(0), vtk_nsum(0)
+    vtk_every(0)
 {
   if (narg < 6) error->all(FLERR, "Illegal fix fluidbed/cfd command: need nx ny nz and density/viscosity");
   std::array<int, 3> n;
@@ -398,39 +401,21 @@ void FixFluidbedCFD::check_cell_size()
 
 fl::CellBox FixFluidbedCFD::owned_box() const
 {
-  // the cells whose centres lie in [sublo, subhi); neighbouring ranks compute their common boundary from
-  // the same subdomain coordinate, so the boxes tile the grid
-  fl::CellBox b;
+  bool first[3], last[3];
   for (int d = 0; d < 3; d++) {
-    auto first_at_or_above = [&](double x) {
-      const double q = std::ceil((x - grid.lo[d]) / grid.h[d] - 0.5);
-      return int(std::max(0.0, std::min(double(grid.n[d]), q)));
-    };
-    b.lo[d] = first_at_or_above(domain->sublo[d]);
-    b.hi[d] = first_at_or_above(domain->subhi[d]);
-    if (comm->myloc[d] == comm->procgrid[d] - 1 && comm->style == 0) b.hi[d] = grid.n[d];
-    if (comm->myloc[d] == 0 && comm->style == 0) b.lo[d] = 0;
-    if (b.hi[d] < b.lo[d]) b.hi[d] = b.lo[d];
+    first[d] = comm->myloc[d] == 0 && comm->style == 0;
+    last[d] = comm->myloc[d] == comm->procgrid[d] - 1 && comm->style == 0;
   }
-  return b;
+  return fl::owned_box(grid, domain->sublo, domain->subhi, first, last);
 }
 
 std::array<int, 3> FixFluidbedCFD::halo_width()
 {
   if (halo_user > 0) return {{halo_user, halo_user, halo_user}};
-  // reach of one particle's mapping beyond its centre
-  double rmax = 0.0;
+  double rmax = 0.0, all = 0.0;  // reach of one particle's mapping beyond its centre
   for (int i = 0; i < atom->nlocal; i++) rmax = std::max(rmax, shapes.bounding_radius(i));
-  double all = 0.0;
   MPI_Allreduce(&rmax, &all, 1, MPI_DOUBLE, MPI_MAX, world);
-  double reach = 0.0;
-  if (mapping.kind == fl::Mapping::Divided) reach = all;
-  else if (mapping.kind == fl::Mapping::Kernel) reach = mapping.cutoff * mapping.sigma;
-  // owned atoms may stray from their subdomain by up to the skin before they migrate
-  reach += neighbor->skin;
-  std::array<int, 3> h;
-  for (int d = 0; d < 3; d++) h[d] = 1 + int(std::ceil(reach / grid.h[d]));
-  return h;
+  return fl::mapping_halo(grid, mapping, all, neighbor->skin);
 }
 
 void FixFluidbedCFD::decompose(bool keep_state)
@@ -446,14 +431,7 @@ void FixFluidbedCFD::decompose(bool keep_state)
       nb[r].lo[d] = all[6 * r + d];
       nb[r].hi[d] = all[6 * r + 3 + d];
     }
-  // a direction in which no rank is cut (every box spans the grid) needs only the stencils' one ghost
-  // layer: periodic particle images map to owned cells, cells beyond walls are never mapped to
-  std::array<int, 3> hw = hwant;
-  for (int d = 0; d < 3; d++) {
-    bool uncut = true;
-    for (const fl::CellBox &b : nb) uncut = uncut && b.lo[d] == 0 && b.hi[d] == grid.n[d];
-    if (uncut) hw[d] = 1;
-  }
+  const std::array<int, 3> hw = fl::trim_uncut_halo(grid, nb, hwant);
   if (solver && nb == boxes && hw == block.halo()) return;  // unchanged
 
   // keep the fluid state across a new decomposition: through the whole-grid (restart) layout
@@ -473,12 +451,9 @@ void FixFluidbedCFD::decompose(bool keep_state)
   }
   boxes = nb;
   if (!state.empty()) load_state_global(state.data(), had_old);
-  solids.assign(block.size(), 0.0);
-  vtk_sum.clear();
-  vtk_nsum = 0;
-  cached_nlocal = 0;
-  woff.clear();
-  wlist.clear();
+  particles.begin(block.size(), particles.nspecies(), 0);  // no deposit on the new block yet
+  particles.finish();
+  vtk_mean.clear();
   update_outputs();
 }
 
@@ -499,20 +474,7 @@ std::vector<double> FixFluidbedCFD::gather_global(const std::vector<double> &pac
     MPI_Gatherv(packed.data(), counts[comm->me], MPI_DOUBLE, recv.data(), counts.data(), displs.data(),
                 MPI_DOUBLE, 0, world);
   if (!all && comm->me != 0) return {};
-  const std::size_t nc = grid.ncells();
-  std::vector<double> global(std::size_t(nfields) * nc, 0.0);
-  for (int r = 0; r < np; r++) {
-    const fl::CellBox &b = boxes[r];
-    const std::size_t no = b.count();
-    const double *src = recv.data() + displs[r];
-    for (int f = 0; f < nfields; f++) {
-      std::size_t m = 0;
-      for (int k = b.lo[2]; k < b.hi[2]; k++)
-        for (int j = b.lo[1]; j < b.hi[1]; j++)
-          for (int i = b.lo[0]; i < b.hi[0]; i++) global[f * nc + grid.index(i, j, k)] = src[f * no + m++];
-    }
-  }
-  return global;
+  return fl::owned_to_global(grid, boxes, recv.data(), nfields);
 }
 
 // the restartable fluid state in the whole-grid layout: the solver's fields, then (k-epsilon) k, e, mu_t, mu_wall
@@ -552,44 +514,32 @@ void FixFluidbedCFD::load_state_global(const double *state, bool have_old_flux)
 
 void FixFluidbedCFD::map_atom(int i, const double *x, const FluidbedParticleGeom &g, std::vector<fl::CellWeight> &out)
 {
-  fl::map_particle(grid, mapping, x, g.semi, g.rot, out);
-  for (auto &cw : out) {
-    std::size_t local;
-    if (!block.local_of_global(cw.cell, local)) {
-      rank_error.set(fmt::format(
-          "Fix fluidbed/cfd: particle {} at ({}, {}, {}) maps to fluid cell {} beyond this rank's halo of "
-          "{} {} {} cells (a particle larger than at the start of the run, or moving farther than the "
-          "neighbor skin between re-neighborings): set the halo keyword",
-          atom->tag[i], x[0], x[1], x[2], cw.cell, block.halo()[0], block.halo()[1], block.halo()[2]));
-      out.clear();  // (collective error at the end of the caller's loop: raise_errors)
-      return;
-    }
-    cw.cell = local;
-  }
+  std::size_t bad = 0;
+  if (!fl::map_to_block(grid, block, mapping, x, g.semi, g.rot, out, bad))
+    rank_error.set(fmt::format(
+        "Fix fluidbed/cfd: particle {} at ({}, {}, {}) maps to fluid cell {} beyond this rank's halo of "
+        "{} {} {} cells (a particle larger than at the start of the run, or moving farther than the "
+        "neighbor skin between re-neighborings): set the halo keyword",
+        atom->tag[i], x[0], x[1], x[2], bad, block.halo()[0], block.halo()[1], block.halo()[2]));
+  // (collective error at the end of the caller's loop: raise_errors)
 }
 
 void FixFluidbedCFD::deposit_particles()
 {
-  const std::size_t nc = block.size();
-  nspecies = coupled->nspecies();
-  const int ns = nspecies;
-  solids.assign(nc, 0.0);
-  for (auto *v : {&species_phi, &species_invdv, &species_invdp}) {
-    v->resize(ns);
-    for (auto &f : *v) f.assign(nc, 0.0);
-  }
   const int nlocal = atom->nlocal;
   double **x = atom->x;
-  woff.assign(nlocal + 1, 0);
-  wlist.clear();
+  particles.begin(block.size(), coupled->nspecies(), nlocal);
   double nentr = 0.0;
   double moment[3] = {0.0, 0.0, 0.0};  // coupled particles below the outlet: count, sum V, sum V (z - z_lo)
   for (int i = 0; i < nlocal; i++) {
-    woff[i] = int(wlist.size());
     const int s = coupled->species_of(i);
-    if (s < 0) continue;
+    if (s < 0) {
+      particles.skip();
+      continue;
+    }
     if (x[i][2] >= grid.hi(2)) {
       nentr += 1.0;
+      particles.skip();
       continue;
     }
     bool outside = false;
@@ -599,43 +549,30 @@ void FixFluidbedCFD::deposit_particles()
                                    atom->tag[i], "xyz"[k], x[i][k], grid.lo[k], grid.hi(k)));
         outside = true;
       }
-    if (outside) continue;
+    if (outside) {
+      particles.skip();
+      continue;
+    }
     FluidbedParticleGeom g;
     coupled->geometry(i, g);
     map_atom(i, x[i], g, scratch);
     moment[0] += 1.0;
     moment[1] += g.volume;
     moment[2] += g.volume * (x[i][2] - grid.lo[2]);
-    for (const auto &cw : scratch) {
-      const double wv = cw.w * g.volume;
-      solids[cw.cell] += wv;
-      species_phi[s][cw.cell] += wv;
-      species_invdv[s][cw.cell] += wv / g.d_v;
-      species_invdp[s][cw.cell] += wv / g.d_p_vertical;
-      wlist.push_back(cw);
-    }
+    particles.add({s, g.volume, g.d_v, g.d_p_vertical}, scratch);
   }
-  woff[nlocal] = int(wlist.size());
-  cached_nlocal = nlocal;
+  particles.finish();
   raise_errors();
   MPI_Allreduce(&nentr, &entrained, 1, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(moment, solids_moment, 3, MPI_DOUBLE, MPI_SUM, world);
 
   // ghost deposits to their owners, then the totals back to every ghost
-  std::vector<std::vector<double> *> fields{&solids};
-  for (int sp = 0; sp < ns; sp++) {
-    fields.push_back(&species_phi[sp]);
-    fields.push_back(&species_invdv[sp]);
-    fields.push_back(&species_invdp[sp]);
-  }
+  std::vector<std::vector<double> *> fields = particles.fields();
   halo->reverse(fields);
   fields.erase(fields.begin());  // eps: set_solids_volume fills its ghosts
-  const double V = grid.cell_volume();
-  for (int sp = 0; sp < ns; sp++)
-    for (auto *v : {&species_phi[sp], &species_invdv[sp], &species_invdp[sp]})
-      for (std::size_t c : block.owned_cells()) (*v)[c] /= V;
+  particles.to_fractions(block.owned_cells(), grid.cell_volume());
   halo->forward(fields, true);
-  double fl_local = solver->set_solids_volume(solids), fl_all = 0.0;
+  double fl_local = solver->set_solids_volume(particles.solids()), fl_all = 0.0;
   MPI_Allreduce(&fl_local, &fl_all, 1, MPI_DOUBLE, MPI_SUM, world);
   floored = int(fl_all);
   update_outputs();
@@ -645,9 +582,7 @@ bool FixFluidbedCFD::local_fluid(int i, const double *x, FluidbedLocalFluid &out
 {
   const fl::CellWeight *w;
   std::size_t nw;
-  if (use_cache && i < cached_nlocal) {
-    w = wlist.data() + woff[i];
-    nw = std::size_t(woff[i + 1] - woff[i]);
+  if (use_cache && particles.weights(i, w, nw)) {
     if (nw == 0) return false;
   } else {
     if (x[2] >= grid.hi(2)) return false;
@@ -658,51 +593,15 @@ bool FixFluidbedCFD::local_fluid(int i, const double *x, FluidbedLocalFluid &out
     w = scratch.data();
     nw = scratch.size();
   }
-  const fl::FluidSolver &s = *solver;
-  out.eps = 0.0;
-  for (int m = 0; m < 3; m++) out.u[m] = out.gradp[m] = 0.0;
-  for (std::size_t k = 0; k < nw; k++) {
-    const std::size_t c = w[k].cell;
-    const double wk = w[k].w;
-    out.eps += wk * s.eps[c];
-    for (int m = 0; m < 3; m++) {
-      out.u[m] += wk * s.u[m][c];
-      out.gradp[m] += wk * s.gradp[m][c];
-    }
-  }
-  // total pressure p = p_d + rho g (z_top - z): its gradient has the hydrostatic -rho g in z
-  out.gradp[2] -= params.rho * params.gravity;
-  out.mix.eps = out.eps;
-  out.mix.species.clear();
-  for (int sp = 0; sp < nspecies; sp++) {
-    double phi = 0.0, idv = 0.0, idp = 0.0;
-    const double *P = species_phi[sp].data(), *IV = species_invdv[sp].data(), *IP = species_invdp[sp].data();
-    for (std::size_t k = 0; k < nw; k++) {
-      const std::size_t c = w[k].cell;
-      phi += w[k].w * P[c];
-      idv += w[k].w * IV[c];
-      idp += w[k].w * IP[c];
-    }
-    if (phi > 0.0) out.mix.species.push_back({phi, phi / idv, phi / idp});
-  }
+  particles.interpolate(w, nw, solver->eps, solver->u, solver->gradp, params.rho * params.gravity, out);
   return true;
 }
 
 void FixFluidbedCFD::solve_fluid(const double *kcoef)
 {
   fl::FluidSolver &S = *solver;
-  std::fill(S.beta.begin(), S.beta.end(), 0.0);
-  for (int m = 0; m < 3; m++) std::fill(S.source[m].begin(), S.source[m].end(), 0.0);
-  double **v = atom->v;
-  const int n = std::min(atom->nlocal, cached_nlocal);
   const double V = grid.cell_volume();
-  for (int i = 0; i < n; i++)
-    for (int k = woff[i]; k < woff[i + 1]; k++) {
-      const std::size_t c = wlist[k].cell;
-      const double wk = wlist[k].w * kcoef[i] / V;
-      S.beta[c] += wk;
-      for (int m = 0; m < 3; m++) S.source[m][c] += wk * v[i][m];
-    }
+  particles.deposit_coefficients(atom->nlocal, kcoef, atom->v, V, S.beta, S.source);
   halo->reverse({&S.beta, &S.source[0], &S.source[1], &S.source[2]});
   u0_now = u0_var ? input->variable->compute_equal(u0_ivar) : u0_const;
   if (!(u0_now >= 0.0) || !std::isfinite(u0_now))
@@ -813,42 +712,27 @@ double FixFluidbedCFD::compute_array(int row, int col)
 
 /* ---------------------------------------------------------------------- */
 
-// Restart layout (version 3, whole-grid cell order, independent of the decomposition):
-//   version nx ny nz turbulence have_old_flux last_solve_step u0 nfields | definition | nfields x ncells values
-// The definition (version 3) holds everything that defines the grid and the model the state belongs to
-// (restart_definition); a restart read by a fix with another definition is refused, naming what differs.
-// Version 2 files (no definition) are still read, with the cell counts and the turbulence model checked.
-static constexpr int kRestartVersion = 3;
-static constexpr int kRestartHeader = 9;
+// Restart: the header, the definition of the grid and model, and the state in the whole-grid cell order
+// (core/fluid/restart_layout.h), independent of the decomposition; a restart may use other ranks.
 
-// name and value of every quantity that defines the grid and the model of the stored fluid state
 std::vector<std::pair<std::string, double>> FixFluidbedCFD::restart_definition() const
 {
-  std::vector<std::pair<std::string, double>> d;
-  for (int k = 0; k < 3; k++) d.emplace_back(fmt::format("bounds {} lo", "xyz"[k]), grid.lo[k]);
-  for (int k = 0; k < 3; k++) d.emplace_back(fmt::format("bounds {} hi", "xyz"[k]), grid.hi(k));
-  for (int k = 0; k < 3; k++) d.emplace_back(fmt::format("periodic {}", "xyz"[k]), grid.periodic[k] ? 1.0 : 0.0);
-  d.emplace_back("mapping (0 centre, 1 divided, 2 kernel)", double(int(mapping.kind)));
-  d.emplace_back("mapping kernel width", mapping.kind == fl::Mapping::Kernel ? mapping.sigma : 0.0);
-  d.emplace_back("density", params.rho);
-  d.emplace_back("viscosity", params.mu);
-  d.emplace_back("gravity", params.gravity);
-  d.emplace_back("porosity_floor", params.eps_min);
-  d.emplace_back("turbulence intensity", turbulence ? kparams.inlet_intensity : 0.0);
-  d.emplace_back("turbulence length", turbulence ? kparams.inlet_length : 0.0);
-  return d;
+  return fl::fluid_definition(grid, mapping, params, turbulence != 0, kparams);
 }
 
 void FixFluidbedCFD::write_restart(FILE *fp)
 {
   const std::vector<double> global = state_global(false);
   if (comm->me != 0) return;
-  const int nfields = fl::FluidSolver::kStateFields + (kepsilon ? 4 : 0);
-  std::vector<double> head = {double(kRestartVersion), double(grid.n[0]), double(grid.n[1]), double(grid.n[2]),
-                              double(turbulence), solver->have_old_flux() ? 1.0 : 0.0, double(last_solve_step),
-                              u0_now, double(nfields)};
-  for (const auto &kv : restart_definition()) head.push_back(kv.second);
-  head.insert(head.begin() + kRestartHeader, double(head.size() - kRestartHeader));  // definition length
+  fl::RestartHeader h;
+  h.n = grid.n;
+  h.turbulence = turbulence != 0;
+  h.have_old_flux = solver->have_old_flux();
+  h.last_solve_step = double(last_solve_step);
+  h.u0 = u0_now;
+  h.nfields = fl::FluidSolver::kStateFields + (kepsilon ? 4 : 0);
+  for (const auto &kv : restart_definition()) h.definition.push_back(kv.second);
+  const std::vector<double> head = fl::encode_restart_header(h);
   const std::size_t total = head.size() + global.size();
   if (total * sizeof(double) > std::size_t(MAXSMALLINT))
     error->one(FLERR, "Fix fluidbed/cfd: the fluid state of {} cells is too large for a restart file", grid.ncells());
@@ -860,38 +744,36 @@ void FixFluidbedCFD::write_restart(FILE *fp)
 
 void FixFluidbedCFD::restart(char *buf)
 {
-  const double *h = reinterpret_cast<double *>(buf);
-  if (int(h[0]) != kRestartVersion && int(h[0]) != 2)
+  const double *data = reinterpret_cast<double *>(buf);
+  fl::RestartHeader h;
+  std::size_t pos = 0;
+  try {
+    pos = fl::decode_restart_header(data, h);
+  } catch (std::exception &) {
+    error->all(FLERR, "Fix fluidbed/cfd: restart data is corrupt (definition)");
+  }
+  if (h.version != fl::kRestartVersion && h.version != 2)
     error->all(FLERR, "Fix fluidbed/cfd: the restart file holds fluid state version {} (this build reads 2 and {})",
-               int(h[0]), kRestartVersion);
-  if (int(h[1]) != grid.n[0] || int(h[2]) != grid.n[1] || int(h[3]) != grid.n[2])
-    error->all(FLERR, "Fix fluidbed/cfd: the restart file has a {}x{}x{} grid but the fix has {}x{}x{}", int(h[1]),
-               int(h[2]), int(h[3]), grid.n[0], grid.n[1], grid.n[2]);
-  const int had_turbulence = int(h[4]);
-  if (had_turbulence != turbulence)
+               h.version, fl::kRestartVersion);
+  if (h.n != grid.n)
+    error->all(FLERR, "Fix fluidbed/cfd: the restart file has a {}x{}x{} grid but the fix has {}x{}x{}", h.n[0], h.n[1],
+               h.n[2], grid.n[0], grid.n[1], grid.n[2]);
+  if (h.turbulence != (turbulence != 0))
     error->all(FLERR, "Fix fluidbed/cfd: the restart file has turbulence {} but the fix has {}",
-               had_turbulence ? "k-epsilon" : "laminar", turbulence ? "k-epsilon" : "laminar");
+               h.turbulence ? "k-epsilon" : "laminar", turbulence ? "k-epsilon" : "laminar");
   const int nfields = fl::FluidSolver::kStateFields + (turbulence ? 4 : 0);
-  if (int(h[8]) != nfields) error->all(FLERR, "Fix fluidbed/cfd: restart data is corrupt");
-  int skip = 0;
-  if (int(h[0]) >= 3) {
-    const int ndef = int(h[kRestartHeader]);
+  if (h.nfields != nfields) error->all(FLERR, "Fix fluidbed/cfd: restart data is corrupt");
+  if (h.version >= 3) {
     const auto def = restart_definition();
-    if (ndef != int(def.size())) error->all(FLERR, "Fix fluidbed/cfd: restart data is corrupt (definition)");
-    std::string diff;
-    for (int k = 0; k < ndef; k++) {
-      const double stored = h[kRestartHeader + 1 + k], now = def[k].second;
-      if (std::fabs(stored - now) > 1e-12 * std::max(std::fabs(stored), std::fabs(now)))
-        diff += fmt::format("{}{} {} (restart) vs {} (this fix)", diff.empty() ? "" : "; ", def[k].first, stored, now);
-    }
+    if (h.definition.size() != def.size()) error->all(FLERR, "Fix fluidbed/cfd: restart data is corrupt (definition)");
+    const std::string diff = fl::definition_differences(h.definition, def);
     if (!diff.empty())
       error->all(FLERR, "Fix fluidbed/cfd {}: the restart file's fluid state belongs to another grid or model: {}", id,
                  diff);
-    skip = 1 + ndef;
   }
-  load_state_global(h + kRestartHeader + skip, h[5] != 0.0);
-  last_solve_step = bigint(h[6]);
-  u0_now = h[7];
+  load_state_global(data + pos, h.have_old_flux);
+  last_solve_step = bigint(h.last_solve_step);
+  u0_now = h.u0;
   update_outputs();
 }
 
@@ -900,15 +782,15 @@ double FixFluidbedCFD::memory_usage()
   const double nc = double(block.size());
   // solver fields and step work arrays (~40 doubles per ext cell), deposit fields, and the pressure
   // system of the owned cells: its matrix, incomplete-Cholesky factor and CG work vectors (~50 doubles)
-  return nc * sizeof(double) * (40 + 1 + 3 * nspecies) + double(block.nowned()) * sizeof(double) * 50 +
-      double(wlist.capacity()) * sizeof(fl::CellWeight);
+  return nc * sizeof(double) * (40 + 1 + 3 * particles.nspecies()) + double(block.nowned()) * sizeof(double) * 50 +
+      double(particles.capacity()) * sizeof(fl::CellWeight);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixFluidbedCFD::write_vtk(bigint step)
 {
-  const int ns = nspecies;
+  const int ns = particles.nspecies();
   const int nturb = kepsilon ? 3 : 0;
   const int nf = 6 + ns;  // eps, ux, uy, uz, p_dyn, p_total, solids per species (time-averaged)
   const std::size_t no = block.nowned();
@@ -925,63 +807,34 @@ void FixFluidbedCFD::write_vtk(bigint step)
     for (int q = 0; q < 3; q++) col[(1 + q) * no] = solver->u[q][c];
     col[4 * no] = solver->p[c];
     col[5 * no] = solver->p[c] + params.rho * params.gravity * (Htop - grid.centre(2, ijk[2]));
-    for (int s = 0; s < ns; s++) col[(6 + s) * no] = species_phi[s][c];
+    for (int s = 0; s < ns; s++) col[(6 + s) * no] = particles.phi(s)[c];
     if (kepsilon) {
       col[nf * no] = kepsilon->k[c];
       col[(nf + 1) * no] = kepsilon->e[c];
       col[(nf + 2) * no] = kepsilon->mut[c];
     }
   }
-  if (vtk_sum.size() != std::size_t(nf) * no) {
-    vtk_sum.assign(std::size_t(nf) * no, 0.0);
-    vtk_nsum = 0;
-  }
-  for (std::size_t q = 0; q < vtk_sum.size(); q++) vtk_sum[q] += now[q];
-  vtk_nsum++;
+  vtk_mean.add(now.data(), std::size_t(nf) * no);
   if (step % vtk_every != 0) return;
-  std::vector<double> avg(vtk_sum);
-  for (double &a : avg) a /= vtk_nsum;
   const std::vector<double> gnow = gather_global(now, nf + nturb, false);
-  const std::vector<double> gavg = gather_global(avg, nf, false);
+  const std::vector<double> gavg = gather_global(vtk_mean.mean(), nf, false);
   FluidbedRankError fail;  // rank 0 writes; every rank stops if it cannot
   if (comm->me == 0) {
     const std::size_t nc = grid.ncells();
     auto write = [&](const std::string &name, const std::vector<double> &F, bool average) {
-      FILE *fp = fopen(name.c_str(), "w");
-      if (!fp) {
+      const double *f = F.data();
+      std::vector<fl::VtkScalar> scalars = {{"porosity", f}, {"p_dynamic", f + 4 * nc}, {"p_total", f + 5 * nc}};
+      for (int s = 0; s < ns; s++) scalars.push_back({fmt::format("solids_fraction_{}", s + 1), f + (6 + s) * nc});
+      const char *tn[3] = {"k", "epsilon_turbulence", "mu_t"};
+      if (nturb && !average)
+        for (int q = 0; q < 3; q++) scalars.push_back({tn[q], f + (nf + q) * nc});
+      const std::string title = fmt::format("fluidbed/cfd {} step {}{}", id, step, average ? " time-averaged" : "");
+      if (!fl::write_vtk(name, grid, title, scalars, "velocity", f + nc, f + 2 * nc, f + 3 * nc))
         fail.set(fmt::format("Fix fluidbed/cfd: cannot open VTK file {}: {}", name, utils::getsyserror()));
-        return;
-      }
-      auto field = [&](std::size_t f, std::size_t c) { return F[f * nc + c]; };
-      fprintf(fp, "# vtk DataFile Version 3.0\nfluidbed/cfd %s step " BIGINT_FORMAT "%s\nASCII\n", id, step,
-              average ? " time-averaged" : "");
-      fprintf(fp, "DATASET STRUCTURED_POINTS\nDIMENSIONS %d %d %d\n", grid.n[0] + 1, grid.n[1] + 1, grid.n[2] + 1);
-      fprintf(fp, "ORIGIN %.10g %.10g %.10g\nSPACING %.10g %.10g %.10g\nCELL_DATA %zu\n", grid.lo[0], grid.lo[1],
-              grid.lo[2], grid.h[0], grid.h[1], grid.h[2], nc);
-      const char *names[] = {"porosity", nullptr, nullptr, nullptr, "p_dynamic", "p_total"};
-      for (std::size_t f : {std::size_t(0), std::size_t(4), std::size_t(5)}) {
-        fprintf(fp, "SCALARS %s double 1\nLOOKUP_TABLE default\n", names[f]);
-        for (std::size_t c = 0; c < nc; c++) fprintf(fp, "%.8g\n", field(f, c));
-      }
-      for (int s = 0; s < ns; s++) {
-        fprintf(fp, "SCALARS solids_fraction_%d double 1\nLOOKUP_TABLE default\n", s + 1);
-        for (std::size_t c = 0; c < nc; c++) fprintf(fp, "%.8g\n", field(6 + s, c));
-      }
-      if (nturb && !average) {
-        const char *tn[3] = {"k", "epsilon_turbulence", "mu_t"};
-        for (int q = 0; q < 3; q++) {
-          fprintf(fp, "SCALARS %s double 1\nLOOKUP_TABLE default\n", tn[q]);
-          for (std::size_t c = 0; c < nc; c++) fprintf(fp, "%.8g\n", field(nf + q, c));
-        }
-      }
-      fprintf(fp, "VECTORS velocity double\n");
-      for (std::size_t c = 0; c < nc; c++) fprintf(fp, "%.8g %.8g %.8g\n", field(1, c), field(2, c), field(3, c));
-      fclose(fp);
     };
     write(fmt::format("{}.{}.vtk", vtk_prefix, step), gnow, false);
     write(fmt::format("{}.avg.{}.vtk", vtk_prefix, step), gavg, true);
   }
   fail.raise(lmp, FLERR);
-  vtk_sum.assign(std::size_t(nf) * no, 0.0);
-  vtk_nsum = 0;
+  vtk_mean.reset();
 }

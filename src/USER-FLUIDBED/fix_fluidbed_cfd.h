@@ -19,8 +19,10 @@ FixStyle(fluidbed/cfd,FixFluidbedCFD);
 
 #include "fluid/block.h"
 #include "fluid/fluid_solver.h"
+#include "fluid/particle_fields.h"
 #include "fluid/turbulence_k_epsilon.h"
 #include "fluid/void_fraction_mapping.h"
+#include "fluid/vtk_writer.h"
 
 #include <array>
 #include <memory>
@@ -91,25 +93,18 @@ class FixFluidbedCFD : public Fix {
   double fluid_reaction[3];    // force of the particles' drag on the fluid, sum over cells [N]
   int warned_cfl, warned_visc;
 
-  // per-cell deposited fields on this rank's ext box (owned cells and ghosts)
-  std::vector<double> solids;                      // solids volume per cell
-  std::vector<std::vector<double>> species_phi;    // [s][c] species volume fraction
-  std::vector<std::vector<double>> species_invdv;  // [s][c] sum V_i / d_v,i / V_c
-  std::vector<std::vector<double>> species_invdp;  // [s][c] sum V_i / d_p,i / V_c
+  // deposited particle fields on this rank's ext box (owned cells and ghosts) and the mapping weights of
+  // the last deposit (core/fluid/particle_fields.h)
+  fluidbed::fluid::ParticleFields particles;
+  std::vector<fluidbed::fluid::CellWeight> scratch;
   // replicated outputs, refreshed (collectively) after every deposit and fluid step
   std::vector<double> profiles;  // per layer: mean eps, mean p_d, mean eps u_z
   double out_dp_dyn, out_bed_eps;
-  // per-local-atom cached mapping weights (from the last deposit)
-  std::vector<int> woff;
-  std::vector<fluidbed::fluid::CellWeight> wlist;
-  std::vector<fluidbed::fluid::CellWeight> scratch;
-  int cached_nlocal;
 
-  // VTK output
+  // VTK output (core/fluid/vtk_writer.h)
   int vtk_every;
   std::string vtk_prefix;
-  int vtk_nsum;
-  std::vector<double> vtk_sum;  // running sums for the time-averaged file (owned cells, field-major)
+  fluidbed::fluid::RunningMean vtk_mean;  // of the owned cells' fields (field-major), time-averaged file
 
   // decomposition: the owned box of this rank's subdomain, the halo width the particles need
   fluidbed::fluid::CellBox owned_box() const;
@@ -133,7 +128,7 @@ class FixFluidbedCFD : public Fix {
   void check_memory(const std::array<int, 3> &n);
   void check_box_fixed();
   void check_cell_size();
-  std::vector<std::pair<std::string, double>> restart_definition() const;
+  std::vector<std::pair<std::string, double>> restart_definition() const;  // core/fluid/restart_layout.h
 
  public:
   // a particle-mapping error of this step on any rank stops every rank (collective; call after map loops)

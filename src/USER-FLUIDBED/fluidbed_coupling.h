@@ -9,7 +9,7 @@
 #ifndef LMP_FLUIDBED_COUPLING_H
 #define LMP_FLUIDBED_COUPLING_H
 
-#include "drag/drag_law.h"
+#include "fluid/particle_fields.h"
 
 #include <string>
 
@@ -26,13 +26,8 @@ struct FluidbedParticleGeom {
   bool sphere = true;
 };
 
-// What the fluid grid tells about the fluid around one particle (weighted average over the particle's cells).
-struct FluidbedLocalFluid {
-  double eps = 1.0;             // voidage
-  double u[3] = {0, 0, 0};      // interstitial fluid velocity
-  double gradp[3] = {0, 0, 0};  // gradient of the TOTAL pressure (dynamic + hydrostatic)
-  fluidbed::drag::Mixture mix;  // species volume fractions and diameters (species with phi > 0 only)
-};
+// What the fluid grid tells about the fluid around one particle (core/fluid/particle_fields.h).
+using FluidbedLocalFluid = fluidbed::fluid::LocalFluid;
 
 // The particles coupled to one fluid grid, as the grid sees them: which local atoms deposit into it (and
 // into which species field), and their geometry.
