@@ -13,13 +13,16 @@ FixStyle(fluidbed/cfd,FixFluidbedCFD);
 #define LMP_FIX_FLUIDBED_CFD_H
 
 #include "fix.h"
+#include "fluidbed_coupling.h"
+#include "fluidbed_particle_geometry.h"
 #include "fluidbed_rank_error.h"
 
-#include "drag/drag_law.h"
 #include "fluid/block.h"
 #include "fluid/fluid_solver.h"
+#include "fluid/particle_fields.h"
 #include "fluid/turbulence_k_epsilon.h"
 #include "fluid/void_fraction_mapping.h"
+#include "fluid/vtk_writer.h"
 
 #include <array>
 #include <memory>
@@ -29,17 +32,7 @@ FixStyle(fluidbed/cfd,FixFluidbedCFD);
 
 namespace LAMMPS_NS {
 
-class FixFluidbedDrag;
-struct FluidbedParticleGeom;
-
-// What the fluid grid tells about the fluid around one particle (weighted average over the particle's cells).
-struct FluidbedLocalFluid {
-  double eps = 1.0;        // voidage
-  double u[3] = {0, 0, 0}; // interstitial fluid velocity
-  double gradp[3] = {0, 0, 0};  // gradient of the TOTAL pressure (dynamic + hydrostatic)
-  fluidbed::drag::Mixture mix;  // species volume fractions and diameters (species with phi > 0 only)
-};
-
+// The grid knows the coupled particles only through FluidbedCoupledParticles (fluidbed_coupling.h).
 class FixFluidbedCFD : public Fix {
  public:
   FixFluidbedCFD(class LAMMPS *, int, char **);
@@ -53,10 +46,13 @@ class FixFluidbedCFD : public Fix {
   double memory_usage() override;
 
   // ---- coupling interface used by fix fluidbed/drag (one drag fix per grid)
+  // the particles coupled to this grid (one set); detach: only if p is the attached one
+  void attach(FluidbedCoupledParticles *p);
+  void detach(FluidbedCoupledParticles *p);
   // Deposit porosity and species fields of the current particle configuration (all ranks).
-  void deposit_particles(FixFluidbedDrag *drag);
+  void deposit_particles();
   // Deposit the momentum-exchange coefficients K_i (and K_i v_i) and advance the fluid by one fluid step.
-  void solve_fluid(FixFluidbedDrag *drag, const double *kcoef);
+  void solve_fluid(const double *kcoef);
   // Local fluid around owned atom i; use_cache: reuse the weights of the last deposit (same step).
   // Returns false when the particle is above the outlet (entrained): it then feels no fluid force.
   bool local_fluid(int i, const double *x, FluidbedLocalFluid &out, bool use_cache);
@@ -67,7 +63,6 @@ class FixFluidbedCFD : public Fix {
   int coupling_interval() const { return every; }
   double fluid_viscosity() const { return params.mu; }
   double gravity() const { return params.gravity; }
-  void register_drag(FixFluidbedDrag *d);
 
  private:
   fluidbed::fluid::Grid grid;
@@ -83,7 +78,8 @@ class FixFluidbedCFD : public Fix {
   fluidbed::fluid::KEpsilonParams kparams;
   std::unique_ptr<fluidbed::fluid::KEpsilon> kepsilon;
   fluidbed::fluid::StepReport report;
-  FixFluidbedDrag *drag;
+  FluidbedCoupledParticles *coupled;  // the coupled particles (fix fluidbed/drag)
+  FluidbedParticleGeometry shapes;   // particle sizes for the halo width and the cell-size check
   int every;
   double u0_const;
   char *u0_var;
@@ -97,25 +93,18 @@ class FixFluidbedCFD : public Fix {
   double fluid_reaction[3];    // force of the particles' drag on the fluid, sum over cells [N]
   int warned_cfl, warned_visc;
 
-  // per-cell deposited fields on this rank's ext box (owned cells and ghosts)
-  std::vector<double> solids;                      // solids volume per cell
-  std::vector<std::vector<double>> species_phi;    // [s][c] species volume fraction
-  std::vector<std::vector<double>> species_invdv;  // [s][c] sum V_i / d_v,i / V_c
-  std::vector<std::vector<double>> species_invdp;  // [s][c] sum V_i / d_p,i / V_c
+  // deposited particle fields on this rank's ext box (owned cells and ghosts) and the mapping weights of
+  // the last deposit (core/fluid/particle_fields.h)
+  fluidbed::fluid::ParticleFields particles;
+  std::vector<fluidbed::fluid::CellWeight> scratch;
   // replicated outputs, refreshed (collectively) after every deposit and fluid step
   std::vector<double> profiles;  // per layer: mean eps, mean p_d, mean eps u_z
   double out_dp_dyn, out_bed_eps;
-  // per-local-atom cached mapping weights (from the last deposit)
-  std::vector<int> woff;
-  std::vector<fluidbed::fluid::CellWeight> wlist;
-  std::vector<fluidbed::fluid::CellWeight> scratch;
-  int cached_nlocal;
 
-  // VTK output
+  // VTK output (core/fluid/vtk_writer.h)
   int vtk_every;
   std::string vtk_prefix;
-  int vtk_nsum;
-  std::vector<double> vtk_sum;  // running sums for the time-averaged file (owned cells, field-major)
+  fluidbed::fluid::RunningMean vtk_mean;  // of the owned cells' fields (field-major), time-averaged file
 
   // decomposition: the owned box of this rank's subdomain, the halo width the particles need
   fluidbed::fluid::CellBox owned_box() const;
@@ -139,7 +128,7 @@ class FixFluidbedCFD : public Fix {
   void check_memory(const std::array<int, 3> &n);
   void check_box_fixed();
   void check_cell_size();
-  std::vector<std::pair<std::string, double>> restart_definition() const;
+  std::vector<std::pair<std::string, double>> restart_definition() const;  // core/fluid/restart_layout.h
 
  public:
   // a particle-mapping error of this step on any rank stops every rank (collective; call after map loops)
