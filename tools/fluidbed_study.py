@@ -1,0 +1,246 @@
+"""Shared machinery of the resumable study runners (examples/*/study.py): run LAMMPS decks in chunks from
+their latest checkpoint until a steadiness criterion or tmax, read the appended time series deduplicated
+by step, account wall time per simulated second, and publish the small results (CSV, plots, series) to
+the example's results/ directory. Standard library only.
+
+A run lives in its own directory d with the files of the deck's `label` (default "run"):
+  run.series.txt          fix print ... append, with a title line "# step t name name ..." (column names)
+  run.check.{a,b}.restart the deck's `restart N a b` checkpoints; the newest non-empty one is resumed
+  wall.txt                one line per chunk: t_from t_to wall_seconds
+  DONE                    written when the run is finished (steady or tmax); a finished run is skipped
+"""
+import glob
+import math
+import os
+import shutil
+import subprocess
+import time
+
+repo = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+
+
+def lmp_path(lmp=None):
+    return lmp or os.environ.get("FLUIDBED_LMP") or os.path.join(repo, "build", "lmp")
+
+
+def lmp_cmd(lmp, np_):
+    """The command prefix that runs lmp on np_ MPI ranks (FLUIDBED_MPIRUN or tools/build/mpirun.sh)."""
+    lmp = lmp_path(lmp)
+    if np_ > 1:
+        return [os.environ.get("FLUIDBED_MPIRUN") or os.path.join(repo, "tools", "build", "mpirun.sh"), str(np_), lmp]
+    return [lmp]
+
+
+def tool_path(lmp=None):
+    return os.environ.get("FLUIDBED_TOOL") or os.path.join(os.path.dirname(lmp_path(lmp)), "fluidbed-tool")
+
+
+def read_series(path):
+    """(column names, rows) of a fix print series. Rows are deduplicated by step (a resumed run rewrites the
+    rows after its checkpoint; the last one wins) and sorted; the names come from the last title line."""
+    names, rows = [], {}
+    if not os.path.exists(path):
+        return names, []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#"):
+                names = line[1:].split()
+                continue
+            v = line.split()
+            if not v:
+                continue
+            try:
+                rows[int(v[0])] = [float(x) for x in v]
+            except ValueError:
+                continue
+    return names, [rows[k] for k in sorted(rows)]
+
+
+class Series:
+    """Columns of a deduplicated series by name: s["M"] is a list, s.window(t0, t1) the rows in (t0, t1]."""
+
+    def __init__(self, path, tcol="t"):
+        self.names, self.rows = read_series(path)
+        self.tcol = tcol
+
+    def __bool__(self):
+        return bool(self.rows)
+
+    def col(self, name, rows=None):
+        i = self.names.index(name)
+        return [r[i] for r in (self.rows if rows is None else rows) if len(r) > i]
+
+    __getitem__ = col
+
+    @property
+    def t_end(self):
+        return self.rows[-1][self.names.index(self.tcol)] if self.rows else 0.0
+
+    def window(self, t0, t1):
+        i = self.names.index(self.tcol)
+        return [r for r in self.rows if t0 < r[i] <= t1 + 1e-9]
+
+
+def mean(x):
+    x = [v for v in x if math.isfinite(v)]
+    return sum(x) / len(x) if x else float("nan")
+
+
+def sd(x):
+    x = [v for v in x if math.isfinite(v)]
+    if len(x) < 2:
+        return float("nan")
+    m = mean(x)
+    return math.sqrt(sum((v - m) ** 2 for v in x) / (len(x) - 1))
+
+
+def steady_by(series, name, tmin, window, tol, relative=False):
+    """(steady, t): t >= tmin and the means of column `name` over the last two windows differ by at most tol
+    (relative to the last mean with relative=True)."""
+    if not series:
+        return False, 0.0
+    t = series.t_end
+    if t < tmin - 1e-9:
+        return False, t
+    a = series.col(name, series.window(t - 2 * window, t - window))
+    b = series.col(name, series.window(t - window, t))
+    if len(a) < 3 or len(b) < 3:
+        return False, t
+    d = abs(mean(b) - mean(a))
+    return (d <= tol * abs(mean(b)) if relative else d <= tol), t
+
+
+def latest_checkpoint(d, label="run"):
+    c = [p for p in glob.glob(os.path.join(d, label + ".check.*.restart")) if os.path.getsize(p) > 0]
+    return max(c, key=os.path.getmtime) if c else None
+
+
+def wall_accounting(d):
+    """(wall seconds, simulated seconds) summed over the chunks in d/wall.txt."""
+    wall = simt = 0.0
+    p = os.path.join(d, "wall.txt")
+    if os.path.exists(p):
+        for line in open(p):
+            v = line.split()
+            if len(v) >= 3:
+                simt += float(v[1]) - float(v[0])
+                wall += float(v[2])
+    return wall, simt
+
+
+def run_once(cmd, cwd, screen, log=None):
+    """Run a command into cwd/screen (appended); raise with the tail of the screen on failure."""
+    with open(os.path.join(cwd, screen), "a") as so:
+        p = subprocess.run(cmd, cwd=cwd, stdout=so, stderr=subprocess.STDOUT)
+    if p.returncode != 0:
+        tail = open(os.path.join(cwd, screen)).read()[-2000:]
+        raise RuntimeError("%s failed (exit %d) in %s:\n%s" % (" ".join(cmd[:3]), p.returncode, cwd, tail))
+
+
+def run_resumable(d, make_cmd, is_steady, tmax, tmin, chunk, log, name, budget=0.0, label="run"):
+    """Advance the run in directory d chunk by chunk until is_steady(Series) or tmax.
+    make_cmd(checkpoint or None, tend, logfile) returns the LAMMPS command of one chunk (the deck resumes from
+    the checkpoint, or starts from its initial state when None). Returns "done" (finished, now or before) or
+    "budget" (the wall-time budget of this call is used up: run the study again to resume)."""
+    os.makedirs(d, exist_ok=True)
+    done = os.path.join(d, "DONE")
+    if os.path.exists(done):
+        return "done"
+    series = os.path.join(d, label + ".series.txt")
+    wall0 = time.time()
+    while True:
+        s = Series(series)
+        ok, t = is_steady(s)
+        if ok or t >= tmax - 1e-9:
+            with open(done, "w") as f:
+                f.write("steady %s t %.4f\n" % (ok, t))
+            log("%s: %s at t = %.3f s" % (name, "steady" if ok else "tmax reached", t))
+            return "done"
+        ck = latest_checkpoint(d, label)
+        tend = min(tmax, max(tmin, t + chunk))
+        log("%s: running to t = %.3f s (from %s)" % (name, tend, "checkpoint" if ck else "the initial bed"))
+        cmd = make_cmd(ck, tend, os.path.join(d, "log.%d" % int(time.time() * 1000)))
+        t1 = time.time()
+        run_once(cmd, d, "screen.txt")
+        t_new = Series(series).t_end
+        with open(os.path.join(d, "wall.txt"), "a") as f:
+            f.write("%.6g %.6g %.3f\n" % (t, t_new, time.time() - t1))
+        if t_new <= t + 1e-12:
+            raise RuntimeError("%s: the chunk to t = %g made no progress (see %s/screen.txt)" % (name, tend, d))
+        if budget > 0 and time.time() - wall0 > budget:
+            log("%s: wall-time budget reached, stopping (run again to resume)" % name)
+            return "budget"
+
+
+def write_csv(path, rows, keys=None):
+    import csv
+    if not rows:
+        return
+    keys = keys or list(rows[0].keys())
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, keys, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("%.6g" % v if isinstance(v, float) else ("" if v is None else v)) for k, v in r.items()})
+
+
+def publish(out, dest, run_glob, run_files, top_patterns=("*.csv", "*.png", "log.pour*")):
+    """Copy the small results of out/ to dest/ (committed): the top-level files matching top_patterns, and
+    for every run directory out/<run_glob> the listed run_files; dumps and restart files stay in out/."""
+    os.makedirs(dest, exist_ok=True)
+    for pat in top_patterns:
+        for f in glob.glob(os.path.join(out, pat)):
+            shutil.copy2(f, dest)
+    for d in glob.glob(os.path.join(out, run_glob)):
+        if not os.path.isdir(d):
+            continue
+        sub = os.path.join(dest, os.path.basename(d))
+        os.makedirs(sub, exist_ok=True)
+        for f in run_files:
+            if os.path.exists(os.path.join(d, f)):
+                shutil.copy2(os.path.join(d, f), sub)
+
+
+def write_ci_log(path, header, result_lines, lammps_logs, base):
+    """The CI run as one log in LAMMPS' log.<date>.<input>.g++.<np> convention: the RESULT lines, then the
+    LAMMPS logs. A copy in the example's reference/ is the regression guard of the test suite."""
+    with open(path, "w") as f:
+        f.write(header.rstrip() + "\n")
+        for line in result_lines:
+            f.write(line.rstrip() + "\n")
+        for lg in lammps_logs:
+            if os.path.exists(lg):
+                f.write("\n# ---- %s\n" % os.path.relpath(lg, base))
+                f.write(open(lg).read())
+
+
+def read_profile_blocks(path):
+    """Blocks of a fix ave/chunk file: [(step, [[chunk, coord, count, v1, v2, ...], ...]), ...]."""
+    blocks = []
+    if not os.path.exists(path):
+        return blocks
+    cur, left = None, 0
+    for line in open(path):
+        if line.startswith("#") or not line.strip():
+            continue
+        v = line.split()
+        if left == 0:
+            cur = (int(v[0]), [])
+            left = int(v[1])
+            blocks.append(cur)
+        else:
+            cur[1].append([float(x) for x in v])
+            left -= 1
+    return blocks
+
+
+def fmt_ar(ar):
+    """1.0 -> "1.0", 0.25 -> "0.25", 3.5 -> "3.5" (the AR tag of file names)."""
+    s = "%g" % ar
+    return s + ".0" if "." not in s else s
+
+
+def make_logger(tag):
+    def log(msg):
+        print("[%s] %s" % (tag, msg), flush=True)
+    return log

@@ -1,0 +1,430 @@
+"""Series runner of the shape-mixing studies (thesis Ch. 5 gas, Ch. 6 liquid): binary beds of spheres
+(type 1) and spheroids (type 2, aspect ratio AR) of equal volume and density, 50/50 by volume.
+examples/gas-shape-mixing/study.py and examples/liquid-shape-mixing/study.py call main(Spec(...)).
+
+For every aspect ratio AR and initial configuration: pour the bed once (gas-shape-mixing/in.pour-binary);
+then for every superficial velocity U and drag model fluidize it (the example's in.fluidize) in chunks
+from the latest checkpoint (tools/fluidbed_study.py) until the mixing index is steady or tmax; reduce the
+last --window s of each run to one row (runs.csv), and write the reductions and plots:
+  mixing_vs_time.png   Lacey index M(t) of every run (Figs. 5-3, 5-6, 6-3, 6-5)
+  mixing_vs_u.csv/png  the steady mean of M vs U per AR (Figs. 5-6, 6-6)
+  mixing_vs_ar.csv/png the steady M vs AR at the largest U, with the particle-fluid force ratio (Fig. 5-8)
+                       and the drag and projected-area ratios spheroids / spheres (Fig. 6-10)
+  forces_vs_ar.png     mean vertical drag, pressure-gradient, particle-fluid, contact and wall forces over
+                       the weight per species vs AR (Figs. 5-9, 6-9)
+  profiles.csv/png     time-averaged sphere fraction vs height (Fig. 6-4)
+  sample_scan.csv/png  Lacey index of the poured bed, shuffled and sorted, vs sample size (Fig. 5-1)
+  snapshots.png        the last snapshot of each run coloured by species (Figs. 5-5, 6-1, 6-2)
+"""
+import argparse
+import glob
+import math
+import os
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fluidbed_study as fs  # noqa: E402
+
+repo = fs.repo
+POUR = os.path.join(repo, "examples", "gas-shape-mixing", "in.pour-binary")
+GASDECK = os.path.join(repo, "examples", "gas-shape-mixing", "in.fluidize")
+
+
+class Spec:
+    """What differs between the two studies."""
+
+    def __init__(self, name, here, pot, ars, us, u_name, u_unit_note, configs, drags, thesis, rate, quick_n,
+                 tmax, tmin, window, chunk, every, ci, sample_default, extra_scan=True):
+        self.__dict__.update(locals())
+        del self.__dict__["self"]
+
+
+def thesis_sample_size(ar):
+    """Sample size of the mixing index, m: thesis Sec. 5.4 (Fig. 5-1) gives 0.0215 m for AR(1,0.25), 0.018 m
+    for AR(1,1) and 0.028 m for AR(1,3.5); the other oblate / prolate mixtures take the value of their side
+    (an explicit choice: the thesis does not list them, and Ch. 6 refers to Sec. 5.4; check with --scan)."""
+    return 0.018 if abs(ar - 1.0) < 1e-9 else (0.0215 if ar < 1 else 0.028)
+
+
+def drag_parts(spec_drag):
+    """'holzer-sommerfeld:exponent=rong2013' -> ('holzer-sommerfeld', 'option exponent rong2013', 'hs-exponent-rong2013')."""
+    law, _, opts = spec_drag.partition(":")
+    kv = [o.split("=") for o in opts.split(",") if o]
+    dragopt = " ".join("option %s %s" % (k, v) for k, v in kv)
+    short = {"multi-nonspherical": "mns", "holzer-sommerfeld": "hs"}.get(law, law)
+    tag = "-".join([short] + ["%s-%s" % (k, v) for k, v in kv])
+    return law, dragopt, tag
+
+
+def sample_size(args, spec, ar):
+    if args.sample:
+        return args.sample
+    return spec.sample_default(ar)
+
+
+def packed(args, ar, config):
+    return os.path.join(args.out, "packed.%s.AR%s.N%d.restart" % (config, fs.fmt_ar(ar), args.npart))
+
+
+def run_dir(args, ar, u, drag, config):
+    return os.path.join(args.out, "AR%s.U%.3f.%s.%s" % (fs.fmt_ar(ar), u, drag_parts(drag)[2], config))
+
+
+def pour(args, spec, ar, config, log):
+    f = packed(args, ar, config)
+    if os.path.exists(f):
+        return f
+    log("AR %s %s: pouring %d particles (in.pour-binary)" % (fs.fmt_ar(ar), config, args.npart))
+    t0 = time.time()
+    lg = os.path.join(args.out, "log.pour.%s.AR%s.N%d" % (config, fs.fmt_ar(ar), args.npart))
+    cmd = fs.lmp_cmd(args.lmp, args.np) + [
+        "-in", POUR, "-var", "pot", spec.pot, "-var", "AR2", fs.fmt_ar(ar), "-var", "config", config,
+        "-var", "npart", str(args.npart), "-var", "potdir", os.path.join(repo, "potentials"),
+        "-var", "outdir", args.out, "-var", "dtdem", str(args.dt), "-log", lg]
+    fs.run_once(cmd, args.out, "screen.pour.%s.AR%s" % (config, fs.fmt_ar(ar)))
+    log("AR %s %s: poured in %.0f s" % (fs.fmt_ar(ar), config, time.time() - t0))
+    return f
+
+
+def fluidize(args, spec, ar, u, drag, config, log):
+    d = run_dir(args, ar, u, drag, config)
+    if os.path.exists(os.path.join(d, "DONE")):
+        return "done"
+    start = pour(args, spec, ar, config, log)
+    law, dragopt, _ = drag_parts(drag)
+
+    def make_cmd(ck, tend, logfile):
+        return fs.lmp_cmd(args.lmp, args.np) + [
+            "-in", os.path.join(spec.here, "in.fluidize"), "-var", "start", ck or start, "-var", "U0", "%.6g" % u,
+            "-var", "tend", "%.6g" % tend, "-var", "potdir", os.path.join(repo, "potentials"), "-var", "outdir", d,
+            "-var", "label", "run", "-var", "dtdem", str(args.dt), "-var", "every", str(args.every),
+            "-var", "drag", law, "-var", "dragopt", dragopt, "-var", "sample", "%.6g" % sample_size(args, spec, ar),
+            "-var", "ndump", str(args.ndump), "-var", "ncheck", str(args.ncheck), "-var", "nprof", str(args.nprof),
+            "-var", "gasdeck", GASDECK, "-log", logfile]
+
+    def is_steady(s):
+        return fs.steady_by(s, "M", args.tmin, args.window, args.steady)
+
+    return fs.run_resumable(d, make_cmd, is_steady, args.tmax, args.tmin, args.chunk, log,
+                            os.path.basename(d), budget=args.budget)
+
+
+def runs(args):
+    if getattr(args, "runlist", None):
+        return args.runlist
+    return [(ar, u, drag, config) for ar in args.ars for config in args.configs for drag in args.drags for u in args.us]
+
+
+FORCES = ["drag", "pg", "pf", "pp", "pw", "sum"]
+
+
+def reduce_run(args, spec, key):
+    ar, u, drag, config = key
+    d = run_dir(args, ar, u, drag, config)
+    s = fs.Series(os.path.join(d, "run.series.txt"))
+    if not s:
+        return None
+    t = s.t_end
+    w = s.window(t - args.window, t)
+    if len(w) < 3:
+        return None
+    m = lambda name: fs.mean(s.col(name, w))  # noqa: E731
+    wall, simt = fs.wall_accounting(d)
+    r = dict(AR=ar, U=u, drag=drag_parts(drag)[2], config=config, npart=args.npart, t_end=t, window=args.window,
+             steady=int(os.path.exists(os.path.join(d, "DONE")) and "True" in open(os.path.join(d, "DONE")).read()),
+             M=m("M"), M_sd=fs.sd(s.col("M", w)), M_start=s.col("M")[0], sample=sample_size(args, spec, ar),
+             dpW=m("dpavg") / w[-1][s.names.index("Wb")], z1=m("z1"), z2=m("z2"), theta2=m("theta2"),
+             eps_bed=m("eps_bed"))
+    for k in FORCES:
+        r[k + "1"], r[k + "2"] = m(k + "1"), m(k + "2")
+    r["pf_ratio"] = r["pf2"] / r["pf1"] if r["pf1"] else float("nan")
+    r["drag_ratio"] = r["drag2"] / r["drag1"] if r["drag1"] else float("nan")
+    r["area_ratio"] = m("A2") / m("A1") if m("A1") else float("nan")
+    r["wall_per_sim_s"] = wall / simt if simt > 0 else float("nan")
+    r["particle_steps_per_s"] = args.npart * simt / args.dt / wall if wall > 0 else float("nan")
+    return r
+
+
+RESULT_FMT = "RESULT AR %g U %g drag %s config %s M %.4f M_start %.4f dpW %.4f z1 %.5f z2 %.5f pf1 %.4f pf2 %.4f ratio %.4f"
+
+
+def result_line(r):
+    return RESULT_FMT % (r["AR"], r["U"], r["drag"], r["config"], r["M"], r["M_start"], r["dpW"], r["z1"], r["z2"],
+                         r["pf1"], r["pf2"], r["pf_ratio"])
+
+
+def profile_of(args, key):
+    """Time-averaged sphere fraction and solids fraction per height bin over the last window: [(z, x1, phi)]."""
+    d = run_dir(args, *key)
+    s = fs.Series(os.path.join(d, "run.series.txt"))
+    blocks = fs.read_profile_blocks(os.path.join(d, "run.profile.txt"))
+    if not s or not blocks:
+        return []
+    t = s.t_end
+    dt = args.dt
+    use = [b for b in blocks if b[0] * dt > t - args.window - 1e-9] or blocks[-1:]
+    acc = {}
+    for _, rows in use:
+        for r in rows:   # chunk coord count v_is1 density/number
+            a = acc.setdefault(r[1], [0.0, 0.0, 0.0, 0])
+            a[0] += r[3] * r[2]
+            a[1] += r[2]
+            a[2] += r[4]
+            a[3] += 1
+    vp = math.pi / 6 * args.dv ** 3
+    return [(z, a[0] / a[1] if a[1] > 0 else float("nan"), a[2] / a[3] * vp) for z, a in sorted(acc.items())]
+
+
+def fix_dump_header(src, dst):
+    """The deck's dumps name the axes c_q[1..3]; tools/mixing_sample_scan.py reads shapex shapey shapez."""
+    with open(src) as f, open(dst, "w") as g:
+        for line in f:
+            if line.startswith("ITEM: ATOMS"):
+                line = line.replace("c_q[1]", "shapex").replace("c_q[2]", "shapey").replace("c_q[3]", "shapez")
+            g.write(line)
+
+
+def sample_scan(args, spec, log):
+    """Fig. 5-1: M of the bed at the start of fluidization (the poured packing), of its labels shuffled (well
+    mixed) and sorted by height (fully segregated), against the sample size; one scan per AR."""
+    rows = []
+    sizes = ",".join("%.4g" % (k * 0.5e-3) for k in range(16, 81, 4))   # 8 .. 40 mm
+    for ar in args.ars:
+        dumps = []
+        for key in runs(args):
+            if key[0] == ar:
+                dumps += sorted(glob.glob(os.path.join(run_dir(args, *key), "run.dump.*")),
+                                key=lambda p: int(p.rsplit(".", 1)[1]))
+        if not dumps:
+            continue
+        tmp = os.path.join(args.out, ".scan.dump")
+        fix_dump_header(dumps[0], tmp)
+        p = subprocess.run([sys.executable, os.path.join(repo, "tools", "mixing_sample_scan.py"), tmp, "--sizes",
+                            sizes, "--out", os.path.join(args.out, "sample_scan.AR%s.png" % fs.fmt_ar(ar))],
+                           capture_output=True, text=True)
+        os.remove(tmp)
+        if p.returncode != 0:
+            log("sample scan AR %s failed: %s" % (fs.fmt_ar(ar), p.stderr.strip()[-300:]))
+            continue
+        for line in p.stdout.splitlines():
+            v = line.split()
+            try:
+                vals = [float(x) for x in v[:5]]
+            except ValueError:
+                continue
+            if len(vals) == 5:
+                rows.append(dict(AR=ar, size=vals[0], M_bed=vals[1], M_shuffled=vals[2], M_shuffled_sd=vals[3],
+                                 M_sorted=vals[4]))
+    fs.write_csv(os.path.join(args.out, "sample_scan.csv"), rows)
+    return rows
+
+
+def analyse(args, spec, log):
+    rows = [r for r in (reduce_run(args, spec, k) for k in runs(args)) if r]
+    if not rows:
+        log("nothing to analyse in %s" % args.out)
+        return []
+    fs.write_csv(os.path.join(args.out, "runs.csv"), rows)
+    for r in rows:
+        log(result_line(r))
+    # M vs U per AR (and drag, config); M and the force ratios vs AR at the largest U
+    vs_u = [dict(AR=r["AR"], U=r["U"], drag=r["drag"], config=r["config"], M=r["M"], M_sd=r["M_sd"]) for r in rows]
+    fs.write_csv(os.path.join(args.out, "mixing_vs_u.csv"), vs_u)
+    umax = max(r["U"] for r in rows)
+    vs_ar = [dict(AR=r["AR"], U=r["U"], drag=r["drag"], config=r["config"], M=r["M"], pf_ratio=r["pf_ratio"],
+                  drag_ratio=r["drag_ratio"], area_ratio=r["area_ratio"], thesis_M=spec.thesis.get("M", {}).get(r["AR"]))
+             for r in rows if r["U"] == umax]
+    fs.write_csv(os.path.join(args.out, "mixing_vs_ar.csv"), sorted(vs_ar, key=lambda r: r["AR"]))
+    prof = []
+    for k in runs(args):
+        for z, x1, phi in profile_of(args, k):
+            prof.append(dict(AR=k[0], U=k[1], drag=drag_parts(k[2])[2], config=k[3], z=z, sphere_fraction=x1,
+                             solids_fraction=phi))
+    fs.write_csv(os.path.join(args.out, "profiles.csv"), prof)
+    if args.scan:
+        sample_scan(args, spec, log)
+    if args.ci:
+        lines = [result_line(r) for r in rows]
+        logs = sorted(glob.glob(os.path.join(args.out, "log.pour.*")))
+        for k in runs(args):
+            logs += sorted(glob.glob(os.path.join(run_dir(args, *k), "log.*")))
+        name = "log.%s.%s-ci.g++.%d" % (time.strftime("%d%b%y"), spec.name, args.np)
+        fs.write_ci_log(os.path.join(args.out, name), "# examples/%s/study.py --ci --np %d (%s)" % (
+            spec.name, args.np, time.strftime("%Y-%m-%d")), lines, logs, args.out)
+    plots(args, spec, rows, prof, log)
+    if not args.ci and not args.no_publish:
+        fs.publish(args.out, os.path.join(spec.here, "results", os.path.basename(args.out)), "AR*.U*",
+                   ("run.series.txt", "run.profile.txt", "wall.txt", "DONE"))
+    return rows
+
+
+def plots(args, spec, rows, prof, log):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        log("matplotlib missing: no plots")
+        return
+    # M(t) per AR
+    ars = sorted(set(r["AR"] for r in rows))
+    fig, ax = plt.subplots(1, len(ars), figsize=(4.2 * len(ars), 3.6), squeeze=False)
+    for i, ar in enumerate(ars):
+        a = ax[0][i]
+        for k in runs(args):
+            if k[0] != ar:
+                continue
+            s = fs.Series(os.path.join(run_dir(args, *k), "run.series.txt"))
+            if s:
+                a.plot(s["t"], s["M"], lw=0.9, label="%s %.3g %s %s" % (spec.u_name, k[1], drag_parts(k[2])[2], k[3]))
+        a.set_title("AR(1, %s)" % fs.fmt_ar(ar))
+        a.set_xlabel("t (s)")
+        a.set_ylabel("Lacey mixing index M")
+        a.set_ylim(0, 1.2)
+        a.grid(alpha=0.3)
+        a.legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "mixing_vs_time.png"), dpi=110)
+    plt.close(fig)
+    # M vs U, M and ratios vs AR, forces vs AR
+    fig, ax = plt.subplots(1, 3, figsize=(14, 4))
+    groups = sorted(set((r["drag"], r["config"]) for r in rows))
+    for g in groups:
+        for ar in ars:
+            rs = sorted([r for r in rows if r["AR"] == ar and (r["drag"], r["config"]) == g], key=lambda r: r["U"])
+            if len(rs) > 0:
+                ax[0].errorbar([r["U"] for r in rs], [r["M"] for r in rs], [r["M_sd"] for r in rs], marker="o",
+                               capsize=2, label="AR %s %s %s" % (fs.fmt_ar(ar), g[0], g[1]))
+        umax = max(r["U"] for r in rows)
+        rs = sorted([r for r in rows if r["U"] == umax and (r["drag"], r["config"]) == g], key=lambda r: r["AR"])
+        if rs:
+            x = [r["AR"] for r in rs]
+            ax[1].plot(x, [r["M"] for r in rs], "o-", label="M %s %s" % g)
+            ax[1].plot(x, [r["pf_ratio"] for r in rs], "s--", label="pf ratio %s %s" % g)
+            ax[1].plot(x, [r["drag_ratio"] for r in rs], "^:", label="drag ratio %s %s" % g)
+            ax[1].plot(x, [r["area_ratio"] for r in rs], "v:", label="area ratio %s %s" % g)
+            for k, mk in zip(FORCES[:5], "osd^v"):
+                ax[2].plot(x, [r[k + "2"] for r in rs], mk + "-", label="%s spheroids" % k)
+                ax[2].plot(x, [r[k + "1"] for r in rs], mk + "--", mfc="none", label="%s spheres" % k)
+    ax[0].set_xlabel("%s (m/s)" % spec.u_name)
+    ax[0].set_ylabel("steady M (Figs. 5-6, 6-6)")
+    ax[1].set_xlabel("AR of the spheroids")
+    ax[1].set_title("at %s = %.3g m/s (Figs. 5-8, 6-10)" % (spec.u_name, max(r["U"] for r in rows)), fontsize=9)
+    ax[2].set_xlabel("AR of the spheroids")
+    ax[2].set_ylabel("mean vertical force / weight (Fig. 5-9)")
+    for a in ax:
+        a.grid(alpha=0.3)
+        a.legend(fontsize=6)
+    for a in ax[1:]:
+        a.set_xscale("log")
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "mixing_vs_u_ar.png"), dpi=110)
+    plt.close(fig)
+    if prof:
+        fig, ax = plt.subplots(figsize=(5, 4.5))
+        keys = sorted(set((p["AR"], p["U"], p["drag"], p["config"]) for p in prof))
+        for k in keys:
+            ps = [p for p in prof if (p["AR"], p["U"], p["drag"], p["config"]) == k and p["solids_fraction"] > 0.02]
+            ax.plot([p["sphere_fraction"] for p in ps], [p["z"] for p in ps], label="AR %s %.3g %s %s" % (
+                fs.fmt_ar(k[0]), k[1], k[2], k[3]))
+        ax.set_xlabel("sphere volume fraction among the solids")
+        ax.set_ylabel("height (m) (Fig. 6-4)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6)
+        fig.tight_layout()
+        fig.savefig(os.path.join(args.out, "profiles.png"), dpi=110)
+        plt.close(fig)
+    snapshots(args, plt)
+
+
+def snapshots(args, plt):
+    sys.path.insert(0, os.path.join(repo, "tests", "lib"))
+    from fluidbed_testlib import read_dump
+    ks = [k for k in runs(args) if glob.glob(os.path.join(run_dir(args, *k), "run.dump.*"))]
+    if not ks:
+        return
+    fig, ax = plt.subplots(1, len(ks), figsize=(2.2 * len(ks), 6), squeeze=False)
+    for i, k in enumerate(ks):
+        last = max(glob.glob(os.path.join(run_dir(args, *k), "run.dump.*")), key=lambda p: int(p.rsplit(".", 1)[1]))
+        snap = read_dump(last)[-1]
+        at = list(snap["atoms"].values())
+        for typ, col in ((1, "tab:green"), (2, "tab:pink")):
+            ax[0][i].scatter([a["x"] for a in at if a["type"] == typ], [a["z"] for a in at if a["type"] == typ],
+                             s=2, c=col)
+        ax[0][i].set_aspect("equal")
+        ax[0][i].set_xlim(0, snap["box"][0][1])
+        ax[0][i].set_ylim(0, max(a["z"] for a in at) * 1.05)
+        ax[0][i].set_title("AR %s\n%.3g %s\nt %.2f" % (fs.fmt_ar(k[0]), k[1], drag_parts(k[2])[2],
+                                                     snap["timestep"] * args.dt), fontsize=7)
+        ax[0][i].tick_params(labelsize=6)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "snapshots.png"), dpi=110)
+    plt.close(fig)
+
+
+def estimate(args, spec, log):
+    total = 0.0
+    for k in runs(args):
+        total += args.npart / args.dt / spec.rate(k[0]) * args.tmax
+    log("%d runs, N = %d, at most %.1f core-hours (tmax %.1f s each; steady runs stop earlier; %s)" % (
+        len(runs(args)), args.npart, total / 3600, args.tmax, "rates measured on the shared 2-core VM"))
+
+
+def main(spec):
+    ap = argparse.ArgumentParser(description=spec.doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--ar", default=",".join("%g" % a for a in spec.ars), help="aspect ratios of the spheroids")
+    ap.add_argument("--u", default=",".join("%g" % u for u in spec.us), help="superficial velocities, m/s")
+    ap.add_argument("--drag", default=",".join(spec.drags),
+                    help="drag laws, law[:key=value,...] (options of the law), e.g. holzer-sommerfeld")
+    ap.add_argument("--config", default=",".join(spec.configs), help="initial beds: segregated, mixed")
+    ap.add_argument("--full", action="store_true", help="the thesis' 6000 particles (default: the quick mode)")
+    ap.add_argument("--npart", type=int, default=None)
+    ap.add_argument("--out", default=None)
+    ap.add_argument("--dt", type=float, default=1.0e-5)
+    ap.add_argument("--every", type=int, default=spec.every)
+    ap.add_argument("--sample", type=float, default=None, help="sample size of the mixing index, m (default per AR)")
+    ap.add_argument("--tmin", type=float, default=spec.tmin)
+    ap.add_argument("--tmax", type=float, default=spec.tmax)
+    ap.add_argument("--chunk", type=float, default=spec.chunk)
+    ap.add_argument("--window", type=float, default=spec.window)
+    ap.add_argument("--steady", type=float, default=0.03, help="steady when M of the last two windows differs by less")
+    ap.add_argument("--ndump", type=int, default=50000)
+    ap.add_argument("--ncheck", type=int, default=20000)
+    ap.add_argument("--nprof", type=int, default=30000)
+    ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--budget", type=float, default=0, help="stop after this many wall seconds (0: no limit)")
+    ap.add_argument("--lmp", default=None)
+    ap.add_argument("--scan", action="store_true", help="sample-size scan of the poured beds (Fig. 5-1)")
+    ap.add_argument("--analyse", action="store_true")
+    ap.add_argument("--no-publish", action="store_true", help="do not copy CSV/plots/series to results/")
+    ap.add_argument("--estimate", action="store_true")
+    ap.add_argument("--ci", action="store_true")
+    args = ap.parse_args()
+    log = fs.make_logger(spec.name)
+    if args.ci:
+        for k, v in spec.ci.items():
+            setattr(args, k, v)
+        args.scan = True
+    else:
+        args.ars = [float(a) for a in args.ar.split(",")]
+        args.us = [float(u) for u in args.u.split(",")]
+        args.drags = args.drag.split(",")
+        args.configs = args.config.split(",")
+    args.npart = args.npart or (6000 if args.full else spec.quick_n)
+    args.dv = 7.0e-3
+    args.out = os.path.abspath(args.out or os.path.join(spec.here, "output", "full" if args.npart == 6000 else
+                                                        "N%d" % args.npart))
+    os.makedirs(args.out, exist_ok=True)
+    if args.estimate:
+        estimate(args, spec, log)
+        return
+    if not args.analyse:
+        t0 = time.time()
+        for k in runs(args):
+            if fluidize(args, spec, *k, log) == "budget":
+                analyse(args, spec, log)
+                return
+        log("all runs done in %.0f s" % (time.time() - t0))
+    analyse(args, spec, log)
