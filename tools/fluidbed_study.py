@@ -128,6 +128,22 @@ def wall_accounting(d):
     return wall, simt
 
 
+def log_cost(paths):
+    """(wall s, CPU s, particle-steps) of the runs in LAMMPS logs: the "Loop time" lines with their "% CPU
+    use" (the CPU time is what a run costs on a machine shared with other jobs)."""
+    import re
+    wall = cpu = psteps = 0.0
+    pat = re.compile(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms(?:.|\n)*?(\S+)% CPU use")
+    for p in paths:
+        if not os.path.exists(p):
+            continue
+        for lt, nproc, steps, atoms, pc in pat.findall(open(p).read()):
+            wall += float(lt)
+            cpu += float(lt) * float(pc) / 100.0 * int(nproc)
+            psteps += int(steps) * int(atoms)
+    return wall, cpu, psteps
+
+
 def run_once(cmd, cwd, screen, log=None):
     """Run a command into cwd/screen (appended); raise with the tail of the screen on failure."""
     with open(os.path.join(cwd, screen), "a") as so:
@@ -157,7 +173,7 @@ def run_resumable(d, make_cmd, is_steady, tmax, tmin, chunk, log, name, budget=0
             log("%s: %s at t = %.3f s" % (name, "steady" if ok else "tmax reached", t))
             return "done"
         ck = latest_checkpoint(d, label)
-        tend = min(tmax, max(tmin, t + chunk))
+        tend = min(tmax, t + chunk)
         log("%s: running to t = %.3f s (from %s)" % (name, tend, "checkpoint" if ck else "the initial bed"))
         cmd = make_cmd(ck, tend, os.path.join(d, "log.%d" % int(time.time() * 1000)))
         t1 = time.time()
@@ -184,7 +200,7 @@ def write_csv(path, rows, keys=None):
             w.writerow({k: ("%.6g" % v if isinstance(v, float) else ("" if v is None else v)) for k, v in r.items()})
 
 
-def publish(out, dest, run_glob, run_files, top_patterns=("*.csv", "*.png", "log.pour*")):
+def publish(out, dest, run_glob, run_files, top_patterns=("*.csv", "*.png", "log.pour*"), extra_glob=None):
     """Copy the small results of out/ to dest/ (committed): the top-level files matching top_patterns, and
     for every run directory out/<run_glob> the listed run_files; dumps and restart files stay in out/."""
     os.makedirs(dest, exist_ok=True)
@@ -196,9 +212,10 @@ def publish(out, dest, run_glob, run_files, top_patterns=("*.csv", "*.png", "log
             continue
         sub = os.path.join(dest, os.path.basename(d))
         os.makedirs(sub, exist_ok=True)
-        for f in run_files:
-            if os.path.exists(os.path.join(d, f)):
-                shutil.copy2(os.path.join(d, f), sub)
+        files = [os.path.join(d, f) for f in run_files] + (glob.glob(os.path.join(d, extra_glob)) if extra_glob else [])
+        for f in files:
+            if os.path.exists(f):
+                shutil.copy2(f, sub)
 
 
 def write_ci_log(path, header, result_lines, lammps_logs, base):

@@ -143,7 +143,10 @@ def reduce_run(args, spec, key):
     r["drag_ratio"] = r["drag2"] / r["drag1"] if r["drag1"] else float("nan")
     r["area_ratio"] = m("A2") / m("A1") if m("A1") else float("nan")
     r["wall_per_sim_s"] = wall / simt if simt > 0 else float("nan")
-    r["particle_steps_per_s"] = args.npart * simt / args.dt / wall if wall > 0 else float("nan")
+    lw, lc, ps = fs.log_cost(glob.glob(os.path.join(d, "log.*")))
+    r["particle_steps_per_wall_s"] = ps / lw if lw > 0 else float("nan")
+    r["particle_steps_per_cpu_s"] = ps / lc if lc > 0 else float("nan")
+    r["cpu_per_sim_s"] = lc / simt if simt > 0 else float("nan")
     return r
 
 
@@ -159,7 +162,10 @@ def profile_of(args, key):
     """Time-averaged sphere fraction and solids fraction per height bin over the last window: [(z, x1, phi)]."""
     d = run_dir(args, *key)
     s = fs.Series(os.path.join(d, "run.series.txt"))
-    blocks = fs.read_profile_blocks(os.path.join(d, "run.profile.txt"))
+    merged = {}
+    for f in glob.glob(os.path.join(d, "run.profile.*.txt")):   # one file per resumed chunk; dedupe by step
+        merged.update(dict(fs.read_profile_blocks(f)))
+    blocks = sorted(merged.items())
     if not s or not blocks:
         return []
     t = s.t_end
@@ -256,7 +262,7 @@ def analyse(args, spec, log):
     plots(args, spec, rows, prof, log)
     if not args.ci and not args.no_publish:
         fs.publish(args.out, os.path.join(spec.here, "results", os.path.basename(args.out)), "AR*.U*",
-                   ("run.series.txt", "run.profile.txt", "wall.txt", "DONE"))
+                   ("run.series.txt", "wall.txt", "DONE"), extra_glob="run.profile.*.txt")
     return rows
 
 
