@@ -61,6 +61,19 @@ def read_rows(out):
     return rows
 
 
+def check_rows(checks, rows, keys, dpw_rtol, label):
+    """runs.csv holds exactly the CI runs, with finite values; each fluidized bed carries its (buoyant)
+    weight, dp/W = 1 within dpw_rtol, and the mean vertical forces on each species sum to ~1 (Newton's
+    second law of a steady bed: drag + pressure gradient + contacts + walls = weight)."""
+    checks.true(sorted(rows) == sorted(keys), "runs.csv: the %d CI runs (%d rows)" % (len(keys), len(rows)))
+    for key, r in rows.items():
+        checks.true(all(math.isfinite(v) for k, v in r.items() if k not in ("drag", "config")),
+                    "%s: finite row" % (key,))
+        checks.close(r["dpW"], 1.0, "%s: fluidized, dp / %s" % (key, label), rtol=dpw_rtol)
+        for s in ("1", "2"):
+            checks.close(r["sum" + s], 1.0, "%s: forces on species %s balance the weight" % (key, s), atol=0.15)
+
+
 def run_dir(out, key):
     return os.path.join(out, "AR%s.U%.3f.%s.%s" % (fs.fmt_ar(key[0]), key[1], key[2], key[3]))
 

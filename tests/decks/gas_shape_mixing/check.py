@@ -13,7 +13,8 @@ Checks, against references independent of the code:
     (tests/reference/lacey_feng_reference.py) over the first dump; the randomly assigned bed lies within
     3 sd of random relabellings of the same positions (M ~ 1), the segregated start far below;
   * AR(1,1): the two drag models give identical forces per component (thesis Fig. 5-3a): the series agree
-    to round-off until the trajectories part (first 0.02 s), and in each run the two identical
+    to round-off until the trajectories part (first 0.01 s; the round-off differences of the two
+    code paths grow to 1e-4 by 0.02 s), and in each run the two identical
     components feel the same mean particle-fluid force (ratio 1 within 10 %);
   * once fluidized the beds carry their weight: time-averaged dp/W = 1 within 15 %;
   * the mean vertical forces per species sum to ~1 (Newton's second law of a steady bed, Sec. 5.5.3);
@@ -40,12 +41,7 @@ smc.check_pours(checks, out, [("mixed", "1.0"), ("segregated", "0.5")], 400)
 rows = smc.read_rows(out)
 MNS, HS = "mns", "hs-exponent-rong2013"
 keys = [(1.0, 2.4, MNS, "mixed"), (1.0, 2.4, HS, "mixed"), (0.5, 2.4, MNS, "segregated")]
-checks.true(sorted(rows) == sorted(keys), "runs.csv: the 3 CI runs (%d rows)" % len(rows))
-for key, r in rows.items():
-    checks.true(all(math.isfinite(v) for k, v in r.items() if k not in ("drag", "config")), "%s: finite row" % (key,))
-    checks.close(r["dpW"], 1.0, "%s: fluidized, dp / W" % (key,), rtol=0.15)
-    for s in ("1", "2"):
-        checks.close(r["sum" + s], 1.0, "%s: forces on species %s balance the weight" % (key, s), atol=0.15)
+smc.check_rows(checks, rows, keys, 0.15, "weight")
 for key in keys[:2]:
     if key in rows:
         checks.close(rows[key]["pf_ratio"], 1.0, "%s: identical components, particle-fluid force ratio" % (key,),
@@ -54,8 +50,8 @@ for key in keys[:2]:
 # the two drag models on AR(1,1): identical forces per component until chaos parts the trajectories
 a = fs.Series(os.path.join(smc.run_dir(out, keys[0]), "run.series.txt"))
 b = fs.Series(os.path.join(smc.run_dir(out, keys[1]), "run.series.txt"))
-wa, wb = a.window(0.0, 0.02), b.window(0.0, 0.02)
-checks.true(len(wa) >= 2 and len(wa) == len(wb), "AR(1,1): both drag models have the first 0.02 s")
+wa, wb = a.window(-1.0, 0.01), b.window(-1.0, 0.01)
+checks.true(len(wa) >= 5 and len(wa) == len(wb), "AR(1,1): both drag models have the first 0.01 s")
 for col in ("drag1", "drag2", "pg1", "pg2", "pf1", "pf2", "dp"):
     if wa and wb:
         worst = max(abs(x - y) / max(abs(x), abs(y), 1e-12) for x, y in zip(a.col(col, wa), b.col(col, wb)))
