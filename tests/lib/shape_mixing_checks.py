@@ -40,7 +40,7 @@ def check_pours(checks, out, pours, npart):
         checks.true(bool(packed), "%s AR %s: poured bed written" % (config, ar))
         if not packed:
             continue
-        v = dict(zip(packed[-1][3::2], packed[-1][4::2]))
+        v = dict(zip(packed[-1][2::2], packed[-1][3::2]))
         checks.true(int(v["atoms"]) == npart, "%s AR %s: %d particles poured" % (config, ar, npart))
         checks.true(int(v["spheres"]) == npart // 2 and int(v["spheroids"]) == npart - npart // 2,
                     "%s AR %s: 50/50 by number (= by volume)" % (config, ar))
@@ -61,14 +61,17 @@ def read_rows(out):
     return rows
 
 
-def check_rows(checks, rows, keys, dpw_rtol, label):
-    """runs.csv holds exactly the CI runs, with finite values; each fluidized bed carries its (buoyant)
-    weight, dp/W = 1 within dpw_rtol, and the mean vertical forces on each species sum to ~1 (Newton's
-    second law of a steady bed: drag + pressure gradient + contacts + walls = weight)."""
+def check_rows(checks, rows, keys, steady_keys, dpw_rtol, label):
+    """runs.csv holds exactly the CI runs, with finite values; each bed of steady_keys (fluidized and no
+    longer in its start-up transient) carries its (buoyant) weight, dp/W = 1 within dpw_rtol, and the mean
+    vertical forces on each species sum to ~1 (Newton's second law of a steady bed: drag + pressure
+    gradient + contacts + walls = weight)."""
     checks.true(sorted(rows) == sorted(keys), "runs.csv: the %d CI runs (%d rows)" % (len(keys), len(rows)))
     for key, r in rows.items():
         checks.true(all(math.isfinite(v) for k, v in r.items() if k not in ("drag", "config")),
                     "%s: finite row" % (key,))
+        if key not in steady_keys:
+            continue
         checks.close(r["dpW"], 1.0, "%s: fluidized, dp / %s" % (key, label), rtol=dpw_rtol)
         for s in ("1", "2"):
             checks.close(r["sum" + s], 1.0, "%s: forces on species %s balance the weight" % (key, s), atol=0.15)

@@ -13,11 +13,13 @@ Checks, against references independent of the code:
     (tests/reference/lacey_feng_reference.py) over the first dump; the randomly assigned bed lies within
     3 sd of random relabellings of the same positions (M ~ 1), the segregated start far below;
   * AR(1,1): the two drag models give identical forces per component (thesis Fig. 5-3a): the series agree
-    to round-off until the trajectories part (first 0.01 s; the round-off differences of the two
-    code paths grow to 1e-4 by 0.02 s), and in each run the two identical
+    to 1e-6 until the trajectories part (first 0.05 s; the round-off differences of the two code
+    paths reach 1e-8 at 0.06 s and 1e-4 at 0.2 s), and in each run the two identical
     components feel the same mean particle-fluid force (ratio 1 within 10 %);
-  * once fluidized the beds carry their weight: time-averaged dp/W = 1 within 15 %;
-  * the mean vertical forces per species sum to ~1 (Newton's second law of a steady bed, Sec. 5.5.3);
+  * once fluidized the AR(1,1) beds carry their weight: time-averaged dp/W = 1 within 15 %, and the mean
+    vertical forces per species sum to ~1 (Newton's second law of a steady bed, Sec. 5.5.3); the
+    segregated AR(1,0.5) bed is still in its start-up transient at 0.2 s (its light top layer of discs is
+    lifted as a slug and falls back: dp/W ~ 0.5), so it is checked for its segregation only;
   * regression guard (not proof): the reduced numbers equal the reference log of this rank count
     (examples/gas-shape-mixing/reference/) within tolerances set by the 1 vs 2 rank spread;
   * restartability: a second study.py call finds every run finished and runs nothing.
@@ -41,7 +43,7 @@ smc.check_pours(checks, out, [("mixed", "1.0"), ("segregated", "0.5")], 400)
 rows = smc.read_rows(out)
 MNS, HS = "mns", "hs-exponent-rong2013"
 keys = [(1.0, 2.4, MNS, "mixed"), (1.0, 2.4, HS, "mixed"), (0.5, 2.4, MNS, "segregated")]
-smc.check_rows(checks, rows, keys, 0.15, "weight")
+smc.check_rows(checks, rows, keys, keys[:2], 0.15, "weight")
 for key in keys[:2]:
     if key in rows:
         checks.close(rows[key]["pf_ratio"], 1.0, "%s: identical components, particle-fluid force ratio" % (key,),
@@ -50,12 +52,12 @@ for key in keys[:2]:
 # the two drag models on AR(1,1): identical forces per component until chaos parts the trajectories
 a = fs.Series(os.path.join(smc.run_dir(out, keys[0]), "run.series.txt"))
 b = fs.Series(os.path.join(smc.run_dir(out, keys[1]), "run.series.txt"))
-wa, wb = a.window(-1.0, 0.01), b.window(-1.0, 0.01)
-checks.true(len(wa) >= 5 and len(wa) == len(wb), "AR(1,1): both drag models have the first 0.01 s")
+wa, wb = a.window(-1.0, 0.05), b.window(-1.0, 0.05)
+checks.true(len(wa) >= 6 and len(wa) == len(wb), "AR(1,1): both drag models have the first 0.05 s")
 for col in ("drag1", "drag2", "pg1", "pg2", "pf1", "pf2", "dp"):
     if wa and wb:
         worst = max(abs(x - y) / max(abs(x), abs(y), 1e-12) for x, y in zip(a.col(col, wa), b.col(col, wb)))
-        checks.true(worst < 1e-4, "AR(1,1): %s of multi-nonspherical = mono-sized model (rel. diff %.1e)" % (col, worst))
+        checks.true(worst < 1e-6, "AR(1,1): %s of multi-nonspherical = mono-sized model (rel. diff %.1e)" % (col, worst))
 
 smc.check_initial_mixing(checks, out, keys[0], 0.0105, rows.get(keys[0], {}).get("M_start", float("nan")), True)
 smc.check_initial_mixing(checks, out, keys[2], 0.0105, rows.get(keys[2], {}).get("M_start", float("nan")), False)
