@@ -374,8 +374,9 @@ def estimate(args, spec, log):
     total = 0.0
     for k in runs(args):
         total += args.npart / args.dt / spec.rate(k[0]) * args.tmax
-    log("%d runs, N = %d, at most %.1f core-hours (tmax %.1f s each; steady runs stop earlier; %s)" % (
-        len(runs(args)), args.npart, total / 3600, args.tmax, "rates measured on the shared 2-core VM"))
+    log("%d runs, N = %d, at most %.1f core-hours of CPU time (tmax %.1f s each; steady runs stop earlier; "
+        "rates measured in CPU time on the shared 2-core VM, README \"Cost\")" % (
+            len(runs(args)), args.npart, total / 3600, args.tmax))
 
 
 def main(spec):
