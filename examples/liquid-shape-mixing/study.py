@@ -23,8 +23,8 @@ import shape_mixing_study as sm  # noqa: E402
 
 
 def rate(ar):
-    """Particle-steps per wall second on one core of the shared 2-core VM (README "Cost")."""
-    return 3.0e5 if abs(ar - 1.0) < 1e-9 else 1.8e5
+    """Particle-steps per CPU second of a fluidization run, measured on the CI runs (README "Cost")."""
+    return 1.68e6
 
 
 CI = dict(npart=400, ars=[1.0, 0.5], us=[0.13], drags=["multi-nonspherical"], configs=["mixed", "segregated"],

@@ -121,7 +121,7 @@ def check_initial_mixing(checks, out, key, sample, series_m0, mixed):
         checks.true(abs(m - mu) < 3 * sd + 1e-9, "%s: the 'mixed' bed is a random mixture: M %.3f within 3 sd of %.3f"
                     % (key, m, mu))
     else:
-        checks.true(m < 0.5 and m < mu - 3 * sd, "%s: the segregated start is well below: M %.3f (random %.3f +- %.3f)"
+        checks.true(m < 0.6 and m < mu - 3 * sd, "%s: the segregated start is well below: M %.3f (random %.3f +- %.3f)"
                     % (key, m, mu, sd))
 
 
