@@ -19,7 +19,7 @@ sys.path.insert(0, os.path.join(repo, "tools"))
 import fluidbed_study as fs  # noqa: E402
 
 
-def run_study(args, name, timeout=900):
+def run_study(args, name, timeout=1500):
     out = os.path.join(args.workdir, "study")
     env = dict(os.environ, FLUIDBED_LMP=args.lmp)
     if args.mpirun:

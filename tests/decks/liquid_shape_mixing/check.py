@@ -36,7 +36,7 @@ smc.check_pours(checks, out, [("mixed", "1.0"), ("segregated", "0.5")], 400)
 
 rows = smc.read_rows(out)
 keys = [(1.0, 0.13, "mns", "mixed"), (0.5, 0.13, "mns", "segregated")]
-smc.check_rows(checks, rows, keys, 0.10, "buoyant weight")
+smc.check_rows(checks, rows, keys, keys, 0.10, "buoyant weight")
 if keys[0] in rows:
     checks.close(rows[keys[0]]["pf_ratio"], 1.0, "AR(1,1): identical components, particle-fluid force ratio", rtol=0.10)
 smc.check_initial_mixing(checks, out, keys[0], 0.0105, rows.get(keys[0], {}).get("M_start", float("nan")), True)
