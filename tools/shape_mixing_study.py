@@ -180,7 +180,7 @@ def profile_of(args, key):
             a[2] += r[4]
             a[3] += 1
     vp = math.pi / 6 * args.dv ** 3
-    return [(z, a[0] / a[1] if a[1] > 0 else float("nan"), a[2] / a[3] * vp) for z, a in sorted(acc.items())]
+    return [(z, a[0] / a[1], a[2] / a[3] * vp) for z, a in sorted(acc.items()) if a[1] > 0]
 
 
 def fix_dump_header(src, dst):
