@@ -129,18 +129,28 @@ def wall_accounting(d):
 
 
 def log_cost(paths):
-    """(wall s, CPU s, particle-steps) of the runs in LAMMPS logs: the "Loop time" lines with their "% CPU
-    use" (the CPU time is what a run costs on a machine shared with other jobs)."""
+    """(wall s, CPU s, particle-steps) of the runs in LAMMPS logs: each "Loop time" line with the "% CPU use"
+    line that follows it (a run of 0 steps has none; the CPU time is what a run costs on a shared machine)."""
     import re
     wall = cpu = psteps = 0.0
-    pat = re.compile(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms(?:.|\n)*?(\S+)% CPU use")
+    loop = re.compile(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+    use = re.compile(r"^(\S+)% CPU use")
     for p in paths:
         if not os.path.exists(p):
             continue
-        for lt, nproc, steps, atoms, pc in pat.findall(open(p).read()):
-            wall += float(lt)
-            cpu += float(lt) * float(pc) / 100.0 * int(nproc)
-            psteps += int(steps) * int(atoms)
+        pending = None
+        for line in open(p):
+            m = loop.match(line)
+            if m:
+                pending = m.groups()
+                continue
+            m = use.match(line)
+            if m and pending:
+                lt, nproc, steps, atoms = pending
+                wall += float(lt)
+                cpu += float(lt) * float(m.group(1)) / 100.0 * int(nproc)
+                psteps += int(steps) * int(atoms)
+                pending = None
     return wall, cpu, psteps
 
 
