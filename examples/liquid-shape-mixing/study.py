@@ -23,8 +23,8 @@ import shape_mixing_study as sm  # noqa: E402
 
 
 def rate(ar):
-    """Particle-steps per CPU second of a fluidization run, measured on the CI runs (README "Cost")."""
-    return 1.68e6
+    """Particle-steps per CPU second of a fluidization run, measured in the quick mode (README "Cost")."""
+    return 1.15e6
 
 
 CI = dict(npart=400, ars=[1.0, 0.5], us=[0.13], drags=["multi-nonspherical"], configs=["mixed", "segregated"],
