@@ -77,6 +77,20 @@ TEST(EllipsoidGeometry, SphereLimits)
   EXPECT_DOUBLE_EQ(geo::aspect_ratio(s), 1.0);
 }
 
+// An exact sphere of any size has sphericity 1, never 1 + round-off (the drag laws refuse > 1: a bed of
+// 7 mm spheres once stopped multi-nonspherical on its first step with 1 + 4e-16).
+TEST(EllipsoidGeometry, SphereSphericityNeverExceedsOne)
+{
+  for (double r = 1e-4; r < 2e-2; r *= 1.0137) {
+    const double phi = geo::sphericity(geo::Ellipsoid{{r, r, r}});
+    EXPECT_LE(phi, 1.0) << "r=" << r;
+    EXPECT_NEAR(phi, 1.0, 1e-14) << "r=" << r;
+  }
+  EXPECT_LE(geo::sphericity(geo::Ellipsoid{{3.5e-3, 3.5e-3, 3.5e-3}}), 1.0);
+  EXPECT_LE(geo::sphericity(1.0), 1.0);
+  EXPECT_NEAR(geo::sphericity(1.0), 1.0, 1e-14);
+}
+
 TEST(EllipsoidGeometry, SpheroidSurfaceMatchesQuadrature)
 {
   for (double gamma : {0.25, 0.5, 0.75, 1.5, 2.0, 3.5, 5.33}) {

@@ -42,10 +42,13 @@ double surface_area(const Ellipsoid &e)
       2.0 * kPi * a * b / sp * (std::ellint_2(k, phi) * sp * sp + std::ellint_1(k, phi) * cp * cp);
 }
 
+// The sphere has the largest sphericity, 1 (isoperimetric inequality); for an exact sphere the
+// cube root in d_v and the surface formula can round to 1 + a few ulp, which the drag laws'
+// range check (sphericity in (0, 1]) would refuse: clamp to 1.
 double sphericity(const Ellipsoid &e)
 {
   const double dv = equivalent_diameter(e);
-  return kPi * dv * dv / surface_area(e);
+  return std::min(1.0, kPi * dv * dv / surface_area(e));
 }
 
 double projected_area_body(const Ellipsoid &e, const Vec3 &n)
@@ -162,7 +165,7 @@ double surface_area(double r, double a)
 double sphericity(double gamma)
 {
   // d_v = 2 r gamma^(1/3); Phi = pi d_v^2 / S = gamma^(2/3) / S_corr.
-  return 4.0 * kPi * std::cbrt(gamma * gamma) / surface_area(1.0, gamma);
+  return std::min(1.0, 4.0 * kPi * std::cbrt(gamma * gamma) / surface_area(1.0, gamma));  // <= 1, see above
 }
 
 double projected_area(double r, double a, double theta)
