@@ -18,9 +18,12 @@ gtest_discover_tests(fluidbed_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 6
 #      the outputs numerically; NP lists the MPI rank counts to run it with.
 set(FLUIDBED_MPIEXEC ${CMAKE_SOURCE_DIR}/tools/build/mpirun.sh)
 function(fluidbed_deck_test name)
-  cmake_parse_arguments(D "" "" "NP" ${ARGN})
+  cmake_parse_arguments(D "" "TIMEOUT" "NP" ${ARGN})
   if(NOT D_NP)
     set(D_NP 1)
+  endif()
+  if(NOT D_TIMEOUT)
+    set(D_TIMEOUT 600)
   endif()
   foreach(np ${D_NP})
     add_test(NAME deck.${name}.np${np}
@@ -29,11 +32,12 @@ function(fluidbed_deck_test name)
                      --workdir ${CMAKE_CURRENT_BINARY_DIR}/decks/${name}.np${np})
     set_tests_properties(deck.${name}.np${np} PROPERTIES
       ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/lib;FLUIDBED_TOOL=$<TARGET_FILE:fluidbed-tool>"
-      PROCESSORS ${np} TIMEOUT 600 LABELS deck)
+      PROCESSORS ${np} TIMEOUT ${D_TIMEOUT} LABELS deck)
   endforeach()
 endfunction()
 
-# every tests/decks/<name>/check.py is a test; an optional decks/<name>/np.txt lists its rank counts
+# every tests/decks/<name>/check.py is a test; an optional decks/<name>/np.txt lists its rank counts,
+# an optional decks/<name>/timeout.txt its ctest timeout in seconds (default 600; the CI-sized studies)
 file(GLOB FLUIDBED_DECK_CHECKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/decks/*/check.py)
 foreach(check ${FLUIDBED_DECK_CHECKS})
   get_filename_component(deckdir ${check} DIRECTORY)
@@ -43,7 +47,11 @@ foreach(check ${FLUIDBED_DECK_CHECKS})
     file(STRINGS ${deckdir}/np.txt nps)
     separate_arguments(nps)
   endif()
-  fluidbed_deck_test(${deckname} NP ${nps})
+  set(timeout 600)
+  if(EXISTS ${deckdir}/timeout.txt)
+    file(STRINGS ${deckdir}/timeout.txt timeout)
+  endif()
+  fluidbed_deck_test(${deckname} NP ${nps} TIMEOUT ${timeout})
 endforeach()
 
 # ---- documentation completeness (one LAMMPS-style page per command, README style table)

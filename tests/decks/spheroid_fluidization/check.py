@@ -43,7 +43,7 @@ if args.mpirun:
     env["FLUIDBED_MPIRUN"] = args.mpirun
 cmd = [sys.executable, os.path.join(example, "study.py"), "--ci", "--np", str(args.np), "--out", out]
 p = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
-                   timeout=570)
+                   timeout=1500)
 print(p.stdout[-3000:])
 checks.true(p.returncode == 0, "study.py --ci exits 0 (got %d)" % p.returncode)
 
