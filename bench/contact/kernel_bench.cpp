@@ -11,6 +11,7 @@
 //       src/USER-FLUIDBED/core/contact/*.cpp -o kernel_bench
 // run:   /tmp/kernel_bench [contacts=30000] [repeats=200]
 #include "contact/ellipsoid_contact.h"
+#include "contact/ellipsoid_contact_batch.h"
 #include "contact/hertz_mindlin.h"
 #include "contact/sphere_pair.h"
 #include "contact/sphere_pair_sse2.h"
@@ -217,6 +218,28 @@ int main(int argc, char **argv) {
       sink += g.overlap;
     }
   });
+  // the same four at a time (AVX2 kernel; lanes it leaves go through the scalar detector)
+  double t_batch = 0.0;
+  long long batch_done = 0;
+  if (ct::warm_batch_supported()) {
+    t_batch = best_ns_per_contact(n, repeats, [&]() {
+      for (int i = 0; i + 3 < n; i += 4) {
+        ct::WarmDetectionBatch b;
+        for (int l = 0; l < 4; ++l) {
+          b.a[l] = &ellipsoids[i + l].a;
+          b.b[l] = &ellipsoids[i + l].b;
+          b.warm[l] = ellipsoids[i + l].warm;
+        }
+        ct::ContactGeometry g[4];
+        const unsigned done = ct::detect_warm_batch(b, 4, detector.settings(), detector.counters(), g);
+        for (int l = 0; l < 4; ++l) {
+          if (!(done & (1u << l))) detector.detect_into(ellipsoids[i + l].a, ellipsoids[i + l].b, &ellipsoids[i + l].warm, g[l]);
+          else ++batch_done;
+          sink += g[l].overlap;
+        }
+      }
+    });
+  }
   const double t_ellipsoid = best_ns_per_contact(n, repeats, [&]() {
     for (int i = 0; i < n; ++i) {
       EllipsoidCase &c = ellipsoids[i];
@@ -232,6 +255,8 @@ int main(int argc, char **argv) {
   std::printf("  spheres, SSE2 kernel, two contacts at once     %7.1f\n", t_sse2);
   std::printf("  spheres, closed form + general model           %7.1f\n", t_general);
   std::printf("  spheroids AR 0.5/2, warm-started detection     %7.1f\n", t_detect);
+  std::printf("  spheroids AR 0.5/2, detection, 4 lanes (AVX2)  %7.1f  (%.3f of the lanes in the batch)\n", t_batch,
+              double(batch_done) / double(repeats) / double(n));
   std::printf("  spheroids AR 0.5/2, detection + general model  %7.1f\n", t_ellipsoid);
   std::printf("  ratio spheroid contact / fused sphere contact  %7.2f\n", t_ellipsoid / t_fused);
   std::printf("  Newton iterations per detection %.3f  (checksum %g)\n",

@@ -30,6 +30,7 @@
 #include "fluidbed_ellipsoid_atoms.h"
 #include "fluidbed_lammps_compat.h"
 
+#include "contact/ellipsoid_contact_batch.h"
 #include "contact/model_options.h"
 #include "contact/time_step.h"
 #include "contact/sphere_pair.h"
@@ -47,7 +48,7 @@ static const char *const STYLE = "pair fluidbed/hertz/ellipsoid";
 /* ---------------------------------------------------------------------- */
 
 PairFluidbedHertzEllipsoid::PairFluidbedHertzEllipsoid(LAMMPS *lmp) :
-    Pair(lmp), profile(false), advance(true), omega(nullptr), bounding(nullptr), prepared_index(nullptr), nmax_omega(0),
+    Pair(lmp), profile(false), advance(true), simd(true), omega(nullptr), bounding(nullptr), prepared_index(nullptr), nmax_omega(0),
     x_reference(nullptr), q_reference(nullptr), motion(nullptr), reference_build(-1), reference_nall(-1),
     skip_valid(false), fix_history(nullptr), avec(nullptr), sphere_style(false)
 {
@@ -113,7 +114,7 @@ ct::InteractionCoefficients &PairFluidbedHertzEllipsoid::coeff_of(int i, int j)
 /* ----------------------------------------------------------------------
    pair_style fluidbed/hertz/ellipsoid [damping_prefactor 8|6] [tangential langston|mindlin]
                                        [lever contact|lammps] [profile yes|no]
-                                       [advance yes|no]
+                                       [advance yes|no] [simd yes|no]
 ------------------------------------------------------------------------- */
 
 void PairFluidbedHertzEllipsoid::settings(int narg, char **arg)
@@ -121,17 +122,24 @@ void PairFluidbedHertzEllipsoid::settings(int narg, char **arg)
   options = ct::ModelOptions();
   profile = false;
   advance = true;
+  simd = true;
   for (int iarg = 0; iarg < narg; iarg += 2) {
     if (utils::is_double(arg[iarg]))
       error->all(FLERR, "Illegal {} command: the style takes no cutoff or other number ('{}'): the contact range "
                  "follows from the particle shapes; keywords are damping_prefactor, tangential, lever, profile, "
-                 "advance", STYLE, arg[iarg]);
+                 "advance, simd", STYLE, arg[iarg]);
     if (iarg + 1 >= narg)
       error->all(FLERR, "Illegal {} command: missing value for keyword '{}'", STYLE, arg[iarg]);
     if (strcmp(arg[iarg], "advance") == 0) {
       if (strcmp(arg[iarg + 1], "yes") == 0) advance = true;
       else if (strcmp(arg[iarg + 1], "no") == 0) advance = false;
       else error->all(FLERR, "Illegal {} command: advance must be yes or no, not '{}'", STYLE, arg[iarg + 1]);
+      continue;
+    }
+    if (strcmp(arg[iarg], "simd") == 0) {
+      if (strcmp(arg[iarg + 1], "yes") == 0) simd = true;
+      else if (strcmp(arg[iarg + 1], "no") == 0) simd = false;
+      else error->all(FLERR, "Illegal {} command: simd must be yes or no, not '{}'", STYLE, arg[iarg + 1]);
       continue;
     }
     if (strcmp(arg[iarg], "profile") == 0) {
@@ -601,6 +609,91 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
   ct::ContactGeometry g;
   ct::PreparedEllipsoid sphere_prepared;  // a sphere meeting an ellipsoid
 
+  // the detection of one pair by the scalar detector, its multi-start counters weighted by share
+  auto detect_scalar = [&](const ct::PreparedEllipsoid &pi, const ct::PreparedEllipsoid &pj,
+                           const ct::Vec3 *warm, double share, ct::ContactGeometry &out) {
+    const long long ms = detector.counters().multistarts, fb = detector.counters().fallbacks,
+                    fl = detector.counters().failures;
+    detector.detect_into(pi, pj, warm, out);
+    const ct::DetectionCounters &after = detector.counters();
+    if (after.multistarts != ms || after.fallbacks != fb || after.failures != fl) {
+      weighted[OUT_MULTISTARTS] += share * (after.multistarts - ms);
+      weighted[OUT_FALLBACKS] += share * (after.fallbacks - fb);
+      weighted[OUT_FAILURES] += share * (after.failures - fl);
+    }
+  };
+
+  // after the detection: the history of a pair apart (margin, separating direction), or the
+  // force model and the forces of a contact
+  auto finish_pair = [&](int i, int j, int jj, int *touch, double *history, double share, double delx,
+                         double dely, double delz, const ct::ContactGeometry &geo) {
+    if (!geo.touching) {
+      // no contact: no tangential history; keep the separating direction (FixNeighHistory drops
+      // it at the next neighbour-list build, as only touching pairs are carried over)
+      // and the margin for skipping the next tests (conservative advancement, above)
+      double margin = 0.0;
+      if (advance && skip_valid && geo.separation > 0.0)
+        margin = MAX(0.0, geo.separation - motion[i] - motion[j] - 1e-12 * (bounding[i] + bounding[j]));
+      touch[jj] = 0;
+      history[0] = margin;
+      history[1] = history[2] = 0.0;
+      for (int k = 0; k < 3; k++) history[3 + k] = geo.normal[k];
+      return;
+    }
+    contacts += share;
+    if (touch[jj] == 0) history[0] = history[1] = history[2] = 0.0;  // a new contact
+    touch[jj] = 1;
+
+    ct::ContactKinematics kin;
+    for (int k = 0; k < 3; k++) {
+      kin.x_i[k] = x[i][k];
+      kin.x_j[k] = x[j][k];
+      kin.v_i[k] = v[i][k];
+      kin.v_j[k] = v[j][k];
+      kin.omega_i[k] = omega[i][k];
+      kin.omega_j[k] = omega[j][k];
+    }
+    kin.meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+    Clock::time_point t1;
+    if (PROFILE) t1 = Clock::now();
+    const ct::ContactForces out = ct::evaluate_contact(geo, kin, constants[type[i] * ntypes1 + type[j]], opts,
+                                                       dt, history, update_history);
+    if (PROFILE) weighted[OUT_MODEL_TIME] += seconds(t1, Clock::now());
+    for (int k = 0; k < 3; k++) history[3 + k] = geo.normal[k];
+
+    apply_contact(f, torque, i, j, out.force_i, out.torque_i, out.torque_j, delx, dely, delz);
+  };
+
+  // ellipsoid pairs queued for the four-lane warm-started detection (core/contact/
+  // ellipsoid_contact_batch.h: the bits of the scalar detector), then finished in loop order; the
+  // lanes it leaves, and every pair with profile yes, run through the scalar detector
+  struct Pending {
+    int i, j, jj;
+    int *touch;
+    double *history;
+    double share, delx, dely, delz;
+  };
+  const bool batched = !PROFILE && simd && ct::warm_batch_supported();
+  Pending pending[4];
+  ct::WarmDetectionBatch batch;
+  ct::ContactGeometry batch_out[4];
+  int npending = 0;
+  auto detect_pending = [&]() {
+    if (npending == 0) return;
+    const unsigned done = ct::detect_warm_batch(batch, npending, detector.settings(), detector.counters(),
+                                                batch_out);
+    for (int l = 0; l < npending; l++) {
+      const Pending &pd = pending[l];
+      if (!(done & (1u << l))) {
+        const ct::Vec3 &w = batch.warm[l];
+        const bool have_warm = w[0] * w[0] + w[1] * w[1] + w[2] * w[2] > 0.25;
+        detect_scalar(*batch.a[l], *batch.b[l], have_warm ? &w : nullptr, pd.share, batch_out[l]);
+      }
+      finish_pair(pd.i, pd.j, pd.jj, pd.touch, pd.history, pd.share, pd.delx, pd.dely, pd.delz, batch_out[l]);
+    }
+    npending = 0;
+  };
+
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -666,6 +759,7 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
       if (sphere_i && prepared_index[j] < 0) {
         // two spheres: closed-form geometry and force model in one kernel (core/contact/
         // sphere_pair.h); the warm-start normal (history[3..5]) is not used and stays zero
+        if (batched) detect_pending();  // the queued pairs first: forces are added in loop order
         ct::SpherePairForces sf;
         if (touch[jj] == 0) history[0] = history[1] = history[2] = 0.0;  // a new contact
         const double mass_i = rmass[i], mass_j = rmass[j];
@@ -683,72 +777,43 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
         contacts += share;
         apply_contact(f, torque, i, j, sf.force_i, sf.torque_i, sf.torque_j, delx, dely, delz);
         continue;
-      } else {
-        // warm start: the last common normal, or the last separating direction of a pair apart
-        const ct::Vec3 warm{history[3], history[4], history[5]};
-        const bool have_warm = warm[0] * warm[0] + warm[1] * warm[1] + warm[2] * warm[2] > 0.25;
-        const long long ms = detector.counters().multistarts, fb = detector.counters().fallbacks,
-                        fl = detector.counters().failures;
-        // a sphere meeting an ellipsoid: its (orientation-free) matrices on the fly
-        const ct::PreparedEllipsoid *pi = nullptr, *pj = nullptr;
-        if (sphere_i) {
-          sphere_prepared = ct::prepare(ct::EllipsoidPose{x_i, {bound_i, bound_i, bound_i}, {1, 0, 0, 0}});
-          pi = &sphere_prepared;
-        } else {
-          pi = &prepared[prepared_index[i]];
-        }
-        if (prepared_index[j] < 0) {
-          const double r = bounding[j];
-          sphere_prepared = ct::prepare(ct::EllipsoidPose{x_j, {r, r, r}, {1, 0, 0, 0}});
-          pj = &sphere_prepared;
-        } else {
-          pj = &prepared[prepared_index[j]];
-        }
-        detector.detect_into(*pi, *pj, have_warm ? &warm : nullptr, g);
-        const ct::DetectionCounters &after = detector.counters();
-        if (after.multistarts != ms || after.fallbacks != fb || after.failures != fl) {
-          weighted[OUT_MULTISTARTS] += share * (after.multistarts - ms);
-          weighted[OUT_FALLBACKS] += share * (after.fallbacks - fb);
-          weighted[OUT_FAILURES] += share * (after.failures - fl);
-        }
       }
-      if (PROFILE) weighted[OUT_DETECT_TIME] += seconds(t0, Clock::now());
-      if (!g.touching) {
-        // no contact: no tangential history; keep the separating direction (FixNeighHistory drops
-        // it at the next neighbour-list build, as only touching pairs are carried over)
-        // and the margin for skipping the next tests (conservative advancement, above)
-        double margin = 0.0;
-        if (advance && skip_valid && g.separation > 0.0)
-          margin = MAX(0.0, g.separation - motion[i] - motion[j] - 1e-12 * reach);
-        touch[jj] = 0;
-        history[0] = margin;
-        history[1] = history[2] = 0.0;
-        for (int k = 0; k < 3; k++) history[3 + k] = g.normal[k];
+      // warm start: the last common normal, or the last separating direction of a pair apart
+      const ct::Vec3 warm{history[3], history[4], history[5]};
+      const bool have_warm = warm[0] * warm[0] + warm[1] * warm[1] + warm[2] * warm[2] > 0.25;
+      if (batched && !sphere_i && prepared_index[j] >= 0) {
+        // two ellipsoids: queued; four queued pairs run as one batch (detect_pending)
+        Pending &pd = pending[npending];
+        pd.i = i, pd.j = j, pd.jj = jj, pd.touch = touch, pd.history = history;
+        pd.share = share, pd.delx = delx, pd.dely = dely, pd.delz = delz;
+        batch.a[npending] = &prepared[prepared_index[i]];
+        batch.b[npending] = &prepared[prepared_index[j]];
+        batch.warm[npending] = have_warm ? warm : ct::Vec3{0.0, 0.0, 0.0};
+        if (++npending == 4) detect_pending();
         continue;
       }
-      contacts += share;
-      if (touch[jj] == 0) history[0] = history[1] = history[2] = 0.0;  // a new contact
-      touch[jj] = 1;
-
-      ct::ContactKinematics kin;
-      kin.x_i = x_i;
-      kin.x_j = x_j;
-      for (int k = 0; k < 3; k++) {
-        kin.v_i[k] = v[i][k];
-        kin.v_j[k] = v[j][k];
-        kin.omega_i[k] = omega[i][k];
-        kin.omega_j[k] = omega[j][k];
+      if (batched) detect_pending();  // the queued pairs first: forces are added in loop order
+      // a sphere meeting an ellipsoid: its (orientation-free) matrices on the fly
+      const ct::PreparedEllipsoid *pi = nullptr, *pj = nullptr;
+      if (sphere_i) {
+        sphere_prepared = ct::prepare(ct::EllipsoidPose{x_i, {bound_i, bound_i, bound_i}, {1, 0, 0, 0}});
+        pi = &sphere_prepared;
+      } else {
+        pi = &prepared[prepared_index[i]];
       }
-      kin.meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
-      if (PROFILE) t0 = Clock::now();
-      const ct::ContactForces out = ct::evaluate_contact(g, kin, constants_i[type[j]], opts, dt,
-                                                         history, update_history);
-      if (PROFILE) weighted[OUT_MODEL_TIME] += seconds(t0, Clock::now());
-      for (int k = 0; k < 3; k++) history[3 + k] = g.normal[k];
-
-      apply_contact(f, torque, i, j, out.force_i, out.torque_i, out.torque_j, delx, dely, delz);
+      if (prepared_index[j] < 0) {
+        const double r = bounding[j];
+        sphere_prepared = ct::prepare(ct::EllipsoidPose{x_j, {r, r, r}, {1, 0, 0, 0}});
+        pj = &sphere_prepared;
+      } else {
+        pj = &prepared[prepared_index[j]];
+      }
+      detect_scalar(*pi, *pj, have_warm ? &warm : nullptr, share, g);
+      if (PROFILE) weighted[OUT_DETECT_TIME] += seconds(t0, Clock::now());
+      finish_pair(i, j, jj, touch, history, share, delx, dely, delz, g);
     }
   }
+  if (batched) detect_pending();
 
   counted[OUT_MULTISTARTS] += weighted[OUT_MULTISTARTS];
   counted[OUT_FALLBACKS] += weighted[OUT_FALLBACKS];

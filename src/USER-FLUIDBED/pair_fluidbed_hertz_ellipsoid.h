@@ -57,6 +57,7 @@ class PairFluidbedHertzEllipsoid : public Pair {
   double counted[NOUT];  // this rank's share of the cumulative counters
   bool profile;          // time detection and force model (pair_style keyword profile)
   bool advance;          // skip pairs apart by their margins (pair_style keyword advance)
+  bool simd;             // four-lane warm-started detection when the CPU has AVX2 (keyword simd)
   double **omega;        // angular velocity of owned + ghost atoms, from angmom
   double *bounding;      // largest semi-axis of owned + ghost atoms (bounding-sphere test)
   int *prepared_index;   // owned + ghost: index into prepared, -1 for a sphere (closed forms)

@@ -10,6 +10,8 @@ parallel consistency, and physical sanity.
   velocity-dependent force makes restarts differ at the level of dt (as for pair granular).
 * The conservative advancement of pairs apart (pair_style ... advance yes, the default) gives the
   run without it (advance no) to round-off.
+* The four-lane detection of contacts followed from the last step (simd yes, the default) gives
+  the bits of the one-pair search (simd no).
 * With --np 2 the same run on 1 rank agrees (atoms migrate between ranks during the fall).
 * The same restart and 1-vs-2-rank comparisons for the sphere-only mode (atom_style sphere +
   fix nve/sphere; its pair history is the tangential displacement only), in.sphere_bed.
@@ -34,9 +36,9 @@ ELASTIC = {"cn": 0, "ct": 0, "mur": 0}
 FULL = {"cn": 0.2, "ct": 0.2, "mur": 2e-6}
 
 
-def run(mode, coeffs, tag="", np=None, source=None, prof="no", adv="yes"):
+def run(mode, coeffs, tag="", np=None, source=None, prof="no", adv="yes", simd="yes"):
     text = (source or deck).replace("dump.${mode}", "dump.%s${mode}" % tag).replace("restart.half", "restart.%shalf" % tag)
-    v = dict(coeffs, mode=mode, half=half, prof=prof, adv=adv)
+    v = dict(coeffs, mode=mode, half=half, prof=prof, adv=adv, simd=simd)
     return run_lmp(args, text, "in.%s%s" % (tag, mode), variables=v, np=np)
 
 
@@ -78,6 +80,11 @@ else:
 run("straight", FULL, tag="noadv", adv="no")
 s = read_dump(os.path.join(args.workdir, "dump.noadvstraight"))[-1]["atoms"]
 compare(a, s, "advance yes vs no", 1e-6)
+
+# the four-lane detection gives the bits of the one-pair search
+run("straight", FULL, tag="nosimd", simd="no")
+s = read_dump(os.path.join(args.workdir, "dump.nosimdstraight"))[-1]["atoms"]
+compare(a, s, "simd yes vs no", 1e-300)
 
 if args.np > 1:
     serial = run("straight", FULL, tag="serial", np=1)

@@ -219,6 +219,7 @@ class EllipsoidContactDetector {
   ContactGeometry detect_plane(const EllipsoidPose &a, const Vec3 &plane_point,
                                const Vec3 &wall_normal);
 
+  const DetectionSettings &settings() const { return settings_; }
   const DetectionCounters &counters() const { return counters_; }
   DetectionCounters &counters() { return counters_; }
 
