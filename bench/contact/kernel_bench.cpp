@@ -14,6 +14,7 @@
 #include "contact/ellipsoid_contact_batch.h"
 #include "contact/hertz_mindlin.h"
 #include "contact/sphere_pair.h"
+#include "contact/sphere_pair_avx2.h"
 #include "contact/sphere_pair_sse2.h"
 
 #include <algorithm>
@@ -189,6 +190,31 @@ int main(int argc, char **argv) {
     }
   });
 #endif
+  double t_avx2 = 0.0;
+  if (ct::sphere_pairs_avx2_supported()) {
+    reset(spheres);
+    t_avx2 = best_ns_per_contact(n, repeats, [&]() {
+      for (int i = 0; i + 3 < n; i += 4) {
+        ct::SpherePairBatch4 b;
+        for (int l = 0; l < 4; ++l) {
+          const SphereCase &c = spheres[i + l];
+          b.dx[l] = c.xj[0] - c.xi[0], b.dy[l] = c.xj[1] - c.xi[1], b.dz[l] = c.xj[2] - c.xi[2];
+          b.rsq[l] = b.dx[l] * b.dx[l] + b.dy[l] * b.dy[l] + b.dz[l] * b.dz[l];
+          b.ri[l] = c.ri, b.rj[l] = c.rj;
+          b.vix[l] = c.vi[0], b.viy[l] = c.vi[1], b.viz[l] = c.vi[2];
+          b.vjx[l] = c.vj[0], b.vjy[l] = c.vj[1], b.vjz[l] = c.vj[2];
+          b.wix[l] = c.wi[0], b.wiy[l] = c.wi[1], b.wiz[l] = c.wi[2];
+          b.wjx[l] = c.wj[0], b.wjy[l] = c.wj[1], b.wjz[l] = c.wj[2];
+          b.meff[l] = c.meff;
+          b.h[l] = &hist[3 * (i + l)];
+          b.mc[l] = &mc;
+        }
+        ct::SpherePairForces f[4];
+        ct::evaluate_sphere_pairs_avx2(b, options, dt, f);
+        sink += f[0].force_i[0] + f[3].torque_i[1];
+      }
+    });
+  }
   reset(spheres);
   const double t_general = best_ns_per_contact(n, repeats, [&]() {
     for (int i = 0; i < n; ++i) {
@@ -253,6 +279,7 @@ int main(int argc, char **argv) {
   std::printf("contacts %d, best of %d repeats, ns per contact:\n", n, repeats);
   std::printf("  spheres, fused kernel (sphere_pair.h)          %7.1f\n", t_fused);
   std::printf("  spheres, SSE2 kernel, two contacts at once     %7.1f\n", t_sse2);
+  std::printf("  spheres, AVX2 kernel, four contacts at once    %7.1f\n", t_avx2);
   std::printf("  spheres, closed form + general model           %7.1f\n", t_general);
   std::printf("  spheroids AR 0.5/2, warm-started detection     %7.1f\n", t_detect);
   std::printf("  spheroids AR 0.5/2, detection, 4 lanes (AVX2)  %7.1f  (%.3f of the lanes in the batch)\n", t_batch,

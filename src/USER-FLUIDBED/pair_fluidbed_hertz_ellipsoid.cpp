@@ -34,6 +34,7 @@
 #include "contact/model_options.h"
 #include "contact/time_step.h"
 #include "contact/sphere_pair.h"
+#include "contact/sphere_pair_avx2.h"
 #include "contact/sphere_pair_sse2.h"
 
 #include <chrono>
@@ -416,9 +417,11 @@ void PairFluidbedHertzEllipsoid::compute(int eflag, int vflag)
   if (neighbor->ago == 0) check_bounding_radii();
   if (sphere_style) {  // radius and omega of the atoms are used as they are
     if (profile)
-      compute_sphere_pairs<true>();
+      compute_sphere_pairs<true, 2>();
+    else if (simd && ct::sphere_pairs_avx2_supported())
+      compute_sphere_pairs<false, 4>();
     else
-      compute_sphere_pairs<false>();
+      compute_sphere_pairs<false, 2>();
   } else {
     update_per_atom_kinematics();
     if (profile)
@@ -435,7 +438,7 @@ void PairFluidbedHertzEllipsoid::compute(int eflag, int vflag)
    force model (the closed-form geometry is part of it)
 ------------------------------------------------------------------------- */
 
-template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_sphere_pairs()
+template <bool PROFILE, int W> void PairFluidbedHertzEllipsoid::compute_sphere_pairs()
 {
   const bool update_history = update->setupflag == 0;
   const double dt = update->dt;
@@ -484,29 +487,34 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_sphere_pairs()
   };
 
 #ifdef FLUIDBED_SPHERE_PAIR_SSE2
-  // the thesis' default model (langston, contact-point levers) in SSE2 batches of two contacts
-  // (core/contact/sphere_pair_sse2.h: the same bits as the scalar kernel); a batch that it does
-  // not cover (a pair without friction or exactly touching) runs through the scalar kernel
-  const bool batched = !PROFILE && update_history &&
+  // the thesis' default model (langston, contact-point levers) in batches of W contacts, SSE2 (W =
+  // 2) or AVX2 (W = 4; core/contact/sphere_pair_simd_body.h: the same bits as the scalar kernel),
+  // queued across atoms i and applied in loop order; a batch that it does not cover (a pair
+  // without friction or exactly touching) runs through the scalar kernel
+  const bool batched = !PROFILE && (simd || W == 2) && update_history &&
                        opts.tangential == ct::TangentialModel::Langston &&
                        opts.lever == ct::LeverConvention::ContactPoint;
-  ct::SpherePairBatch batch;
-  int queued = 0, queued_j[2] = {0, 0}, queued_jj[2] = {0, 0};
-  auto flush_batch = [&](int i, int *touch) {
-    if (queued == 2 && ct::batch_usable(batch)) {
-      ct::SpherePairForces out[2];
-      ct::evaluate_sphere_pairs_sse2(batch, opts, dt, out);
-      for (int l = 0; l < 2; l++) {
+  ct::SpherePairLanes<W> batch;
+  int queued = 0, queued_i[W], queued_j[W], queued_jj[W];
+  int *queued_touch[W];
+  auto flush_batch = [&]() {
+    if (queued == W && ct::lanes_usable(batch)) {
+      ct::SpherePairForces out[W];
+      if constexpr (W == 4)
+        ct::evaluate_sphere_pairs_avx2(batch, opts, dt, out);
+      else
+        ct::evaluate_sphere_pairs_sse2(batch, opts, dt, out);
+      for (int l = 0; l < W; l++) {
         const int j = queued_j[l];
-        touch[queued_jj[l]] = 1;
+        queued_touch[l][queued_jj[l]] = 1;
         contacts += (newton_pair || j < nlocal) ? 1.0 : 0.5;
-        apply_contact(f, torque, i, j, out[l].force_i, out[l].torque_i, out[l].torque_j,
+        apply_contact(f, torque, queued_i[l], j, out[l].force_i, out[l].torque_i, out[l].torque_j,
                       -batch.dx[l], -batch.dy[l], -batch.dz[l]);
       }
     } else {
       for (int l = 0; l < queued; l++)
-        one_pair(i, queued_j[l], queued_jj[l], touch, batch.h[l], -batch.dx[l], -batch.dy[l],
-                 -batch.dz[l], batch.rsq[l]);
+        one_pair(queued_i[l], queued_j[l], queued_jj[l], queued_touch[l], batch.h[l], -batch.dx[l],
+                 -batch.dy[l], -batch.dz[l], batch.rsq[l]);
     }
     queued = 0;
   };
@@ -540,7 +548,7 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_sphere_pairs()
       }
       if (touch[jj] == 0) history[0] = history[1] = history[2] = 0.0;  // a new contact
 #ifdef FLUIDBED_SPHERE_PAIR_SSE2
-      if (batched) {  // queue the pair; two queued pairs run as one SSE2 batch
+      if (batched) {  // queue the pair; W queued pairs run as one batch
         const int l = queued++;
         batch.dx[l] = -delx;
         batch.dy[l] = -dely;
@@ -555,18 +563,20 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_sphere_pairs()
         batch.meff[l] = m_i * rmass[j] / (m_i + rmass[j]);
         batch.h[l] = history;
         batch.mc[l] = &constants_i[type[j]];
+        queued_i[l] = i;
         queued_j[l] = j;
         queued_jj[l] = jj;
-        if (queued == 2) flush_batch(i, touch);
+        queued_touch[l] = touch;
+        if (queued == W) flush_batch();
         continue;
       }
 #endif
       one_pair(i, j, jj, touch, history, delx, dely, delz, rsq);
     }
-#ifdef FLUIDBED_SPHERE_PAIR_SSE2
-    if (queued) flush_batch(i, touch);
-#endif
   }
+#ifdef FLUIDBED_SPHERE_PAIR_SSE2
+  if (queued) flush_batch();
+#endif
   counted[OUT_MODEL_TIME] += model_time;
   publish_outputs(contacts);
 }

@@ -80,7 +80,7 @@ class PairFluidbedHertzEllipsoid : public Pair {
   fluidbed::contact::InteractionCoefficients &coeff_of(int i, int j);
   void update_per_atom_kinematics();
   template <bool PROFILE> void compute_pairs();
-  template <bool PROFILE> void compute_sphere_pairs();
+  template <bool PROFILE, int W> void compute_sphere_pairs();
   void apply_contact(double **f, double **torque, int i, int j, const fluidbed::contact::Vec3 &force_i,
                      const fluidbed::contact::Vec3 &torque_i, const fluidbed::contact::Vec3 &torque_j,
                      double delx, double dely, double delz);

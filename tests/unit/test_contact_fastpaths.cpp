@@ -16,6 +16,7 @@
 #include "contact/ellipsoid_contact.h"
 #include "contact/hertz_mindlin.h"
 #include "contact/sphere_pair.h"
+#include "contact/sphere_pair_avx2.h"
 #include "contact/sphere_pair_sse2.h"
 
 #include <gtest/gtest.h>
@@ -225,23 +226,25 @@ TEST(ContactFastPaths, FusedSphereKernelMatchesGeometryPlusModel) {
   EXPECT_GT(rolling, 1000);
 }
 
-#ifdef FLUIDBED_SPHERE_PAIR_SSE2
-// The SSE2 kernel of two contacts (the pair loop of atom_style sphere with the default model)
+// The SIMD kernels (SSE2: two contacts, AVX2: four; the one body of sphere_pair_simd_body.h)
 // against the scalar kernel lane by lane: the same bits for forces, torques and the advanced
 // history (== treats +0 and -0 alike), for sticking and sliding contacts, with and without rolling
-// friction, different type pairs in the two lanes; batches it does not cover are refused.
-TEST(ContactFastPaths, SSE2KernelGivesTheBitsOfTheScalarKernel) {
-  std::mt19937 rng(31337);
+// friction, different type pairs in the lanes; batches they do not cover are refused.
+template <int W, class Kernel> void check_lanes_against_scalar(Kernel kernel, unsigned seed, int trials) {
+  std::mt19937 rng(seed);
   ct::ModelOptions options;  // langston, contact-point levers
   int sliding = 0, sticking = 0, refused = 0, batches = 0;
-  for (int trial = 0; trial < 4000; ++trial) {
+  for (int trial = 0; trial < trials; ++trial) {
     options.normal_damping_prefactor = trial % 2 ? 6.0 : 8.0;
-    const Case c[2] = {random_sphere_case(rng), random_sphere_case(rng)};
-    ct::ModelConstants mc[2];
-    ct::SpherePairBatch b;
-    double hb[2][3], hs[2][3];
-    for (int l = 0; l < 2; ++l) {
+    Case c[W];
+    for (int l = 0; l < W; ++l) c[l] = random_sphere_case(rng);
+    ct::ModelConstants mc[W];
+    ct::SpherePairLanes<W> b;
+    double hb[W][3], hs[W][3];
+    bool friction = true;
+    for (int l = 0; l < W; ++l) {
       mc[l] = ct::model_constants(c[l].coeff);
+      friction = friction && c[l].coeff.friction > 0.0;
       const ct::Vec3 d{c[l].cb[0] - c[l].ca[0], c[l].cb[1] - c[l].ca[1], c[l].cb[2] - c[l].ca[2]};
       b.dx[l] = d[0], b.dy[l] = d[1], b.dz[l] = d[2];
       b.rsq[l] = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
@@ -255,15 +258,15 @@ TEST(ContactFastPaths, SSE2KernelGivesTheBitsOfTheScalarKernel) {
       b.h[l] = hb[l];
       b.mc[l] = &mc[l];
     }
-    if (!ct::batch_usable(b)) {  // a lane without friction
-      EXPECT_TRUE(!(c[0].coeff.friction > 0.0) || !(c[1].coeff.friction > 0.0)) << "trial " << trial;
+    if (!ct::lanes_usable(b)) {  // a lane without friction
+      EXPECT_FALSE(friction) << "trial " << trial;
       ++refused;
       continue;
     }
     ++batches;
-    ct::SpherePairForces vec[2];
-    ct::evaluate_sphere_pairs_sse2(b, options, 2e-6, vec);
-    for (int l = 0; l < 2; ++l) {
+    ct::SpherePairForces vec[W];
+    kernel(b, options, 2e-6, vec);
+    for (int l = 0; l < W; ++l) {
       const ct::Vec3 d{b.dx[l], b.dy[l], b.dz[l]};
       ct::SpherePairForces sc;
       ASSERT_TRUE(ct::evaluate_sphere_pair(d, b.rsq[l], b.ri[l], b.rj[l], c[l].kin.v_i.data(),
@@ -281,12 +284,30 @@ TEST(ContactFastPaths, SSE2KernelGivesTheBitsOfTheScalarKernel) {
       (sc.sliding ? sliding : sticking)++;
     }
   }
-  EXPECT_GT(batches, 2500);
-  EXPECT_GT(refused, 100);
-  EXPECT_GT(sliding, 400);
-  EXPECT_GT(sticking, 400);
+  EXPECT_GT(batches, trials / 2);
+  EXPECT_GT(refused, trials / 40);
+  EXPECT_GT(sliding, trials / 10);
+  EXPECT_GT(sticking, trials / 10);
+}
+
+#ifdef FLUIDBED_SPHERE_PAIR_SSE2
+TEST(ContactFastPaths, SSE2KernelGivesTheBitsOfTheScalarKernel) {
+  check_lanes_against_scalar<2>(
+      [](const ct::SpherePairBatch &b, const ct::ModelOptions &o, double dt, ct::SpherePairForces *out) {
+        ct::evaluate_sphere_pairs_sse2(b, o, dt, out);
+      },
+      31337, 4000);
 }
 #endif
+
+TEST(ContactFastPaths, AVX2KernelGivesTheBitsOfTheScalarKernel) {
+  if (!ct::sphere_pairs_avx2_supported()) GTEST_SKIP() << "no AVX2 kernel in this build or CPU";
+  check_lanes_against_scalar<4>(
+      [](const ct::SpherePairBatch4 &b, const ct::ModelOptions &o, double dt, ct::SpherePairForces *out) {
+        ct::evaluate_sphere_pairs_avx2(b, o, dt, out);
+      },
+      4242, 4000);
+}
 
 // The rotation of the tangential history into the tangent plane (langston law: always, the length
 // factor as one square root) against a reference written here: the projection h - (h.n) n
