@@ -69,6 +69,24 @@ template <class F> double best_ns_per_contact(int n, int repeats, F &&kernel) {
   return best / n * 1e9;
 }
 
+// the lanes of a SIMD batch from W consecutive sphere cases (histories h, 3 values each)
+template <int W>
+void fill_lanes(ct::SpherePairLanes<W> &b, const SphereCase *cases, double *h, const ct::ModelConstants &mc) {
+  for (int l = 0; l < W; ++l) {
+    const SphereCase &c = cases[l];
+    b.dx[l] = c.xj[0] - c.xi[0], b.dy[l] = c.xj[1] - c.xi[1], b.dz[l] = c.xj[2] - c.xi[2];
+    b.rsq[l] = b.dx[l] * b.dx[l] + b.dy[l] * b.dy[l] + b.dz[l] * b.dz[l];
+    b.ri[l] = c.ri, b.rj[l] = c.rj;
+    b.vix[l] = c.vi[0], b.viy[l] = c.vi[1], b.viz[l] = c.vi[2];
+    b.vjx[l] = c.vj[0], b.vjy[l] = c.vj[1], b.vjz[l] = c.vj[2];
+    b.wix[l] = c.wi[0], b.wiy[l] = c.wi[1], b.wiz[l] = c.wi[2];
+    b.wjx[l] = c.wj[0], b.wjy[l] = c.wj[1], b.wjz[l] = c.wj[2];
+    b.meff[l] = c.meff;
+    b.h[l] = h + 3 * l;
+    b.mc[l] = &mc;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -171,19 +189,7 @@ int main(int argc, char **argv) {
   t_sse2 = best_ns_per_contact(n, repeats, [&]() {
     for (int i = 0; i + 1 < n; i += 2) {
       ct::SpherePairBatch b;
-      for (int l = 0; l < 2; ++l) {
-        const SphereCase &c = spheres[i + l];
-        b.dx[l] = c.xj[0] - c.xi[0], b.dy[l] = c.xj[1] - c.xi[1], b.dz[l] = c.xj[2] - c.xi[2];
-        b.rsq[l] = b.dx[l] * b.dx[l] + b.dy[l] * b.dy[l] + b.dz[l] * b.dz[l];
-        b.ri[l] = c.ri, b.rj[l] = c.rj;
-        b.vix[l] = c.vi[0], b.viy[l] = c.vi[1], b.viz[l] = c.vi[2];
-        b.vjx[l] = c.vj[0], b.vjy[l] = c.vj[1], b.vjz[l] = c.vj[2];
-        b.wix[l] = c.wi[0], b.wiy[l] = c.wi[1], b.wiz[l] = c.wi[2];
-        b.wjx[l] = c.wj[0], b.wjy[l] = c.wj[1], b.wjz[l] = c.wj[2];
-        b.meff[l] = c.meff;
-        b.h[l] = &hist[3 * (i + l)];
-        b.mc[l] = &mc;
-      }
+      fill_lanes(b, &spheres[i], &hist[3 * i], mc);
       ct::SpherePairForces f[2];
       ct::evaluate_sphere_pairs_sse2(b, options, dt, f);
       sink += f[0].force_i[0] + f[1].torque_i[1];
@@ -196,19 +202,7 @@ int main(int argc, char **argv) {
     t_avx2 = best_ns_per_contact(n, repeats, [&]() {
       for (int i = 0; i + 3 < n; i += 4) {
         ct::SpherePairBatch4 b;
-        for (int l = 0; l < 4; ++l) {
-          const SphereCase &c = spheres[i + l];
-          b.dx[l] = c.xj[0] - c.xi[0], b.dy[l] = c.xj[1] - c.xi[1], b.dz[l] = c.xj[2] - c.xi[2];
-          b.rsq[l] = b.dx[l] * b.dx[l] + b.dy[l] * b.dy[l] + b.dz[l] * b.dz[l];
-          b.ri[l] = c.ri, b.rj[l] = c.rj;
-          b.vix[l] = c.vi[0], b.viy[l] = c.vi[1], b.viz[l] = c.vi[2];
-          b.vjx[l] = c.vj[0], b.vjy[l] = c.vj[1], b.vjz[l] = c.vj[2];
-          b.wix[l] = c.wi[0], b.wiy[l] = c.wi[1], b.wiz[l] = c.wi[2];
-          b.wjx[l] = c.wj[0], b.wjy[l] = c.wj[1], b.wjz[l] = c.wj[2];
-          b.meff[l] = c.meff;
-          b.h[l] = &hist[3 * (i + l)];
-          b.mc[l] = &mc;
-        }
+        fill_lanes(b, &spheres[i], &hist[3 * i], mc);
         ct::SpherePairForces f[4];
         ct::evaluate_sphere_pairs_avx2(b, options, dt, f);
         sink += f[0].force_i[0] + f[3].torque_i[1];

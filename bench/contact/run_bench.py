@@ -20,7 +20,12 @@ variants (a drifting machine load then affects all alike) and the best of REPEAT
   * the fraction of the loop time spent in contact detection (separate runs with pair_style ...
     profile yes; the timers themselves add to the loop time, so the fraction is approximate).
 
-usage: run_bench.py [--lmp build/lmp] [--beds DIR] [--replicate 3] [--steps 1000] [--repeat 2]
+With --baseline LMP2 (another build, e.g. of the commit before a change) the main variants also
+run with LMP2 in the same rounds, and the ratios are printed for both builds side by side: a
+before/after comparison under the same machine load.
+
+usage: run_bench.py [--lmp build/lmp] [--baseline LMP2] [--beds DIR] [--replicate 3] [--steps 1000]
+                    [--repeat 2] [--no-profiled]
 """
 import argparse
 import os
@@ -196,37 +201,44 @@ def main():
     ap.add_argument("--steps", type=int, default=1000)
     ap.add_argument("--repeat", type=int, default=2)
     ap.add_argument("--relax", type=int, default=10000, help="settling steps with damping (and as many without)")
+    ap.add_argument("--baseline", help="a second lmp build timed in the same rounds (before/after)")
+    ap.add_argument("--no-profiled", action="store_true", help="skip the runs with profile yes")
     a = ap.parse_args()
     work = tempfile.mkdtemp(prefix="bench-contact-")
     results = {}
 
-    variants = []  # (name, config, data file), timed round-robin
+    variants = []  # (name, config, data file, lmp), timed round-robin
     times = {}
 
-    def best(name, cfg, data):
-        variants.append((name, cfg, data))
+    def best(name, cfg, data, lmp=None):
+        if a.no_profiled and name.endswith("profiled"):
+            return
+        variants.append((name, cfg, data, lmp or a.lmp))
 
     def time_all():
         # the repeats go round the variants, so that a change of the machine's load during the
         # benchmark affects all of them alike; the best run of each is kept
         for r in range(a.repeat):
-            for name, cfg, data in variants:
+            for name, cfg, data, lmp in variants:
                 deck = COMMON.format(data=data, steps=a.steps, **cfg)
                 times.setdefault(name, []).append(
-                    run(a.lmp, deck, work, "%s.%d" % (re.sub(r"[^A-Za-z0-9.]+", "_", name), r)))
-        for name, cfg, data in variants:
+                    run(lmp, deck, work, "%s.%d" % (re.sub(r"[^A-Za-z0-9.]+", "_", name), r)))
+        for name, cfg, data, lmp in variants:
             results[name] = min(times[name], key=lambda t: t[0])
             loop, steps, atoms, last, sections = results[name]
             extra = ""
-            if name.startswith("ours"):
+            if name.startswith("ours") or name.startswith("before: ours"):
                 contacts, t_detect, t_model = float(last[3]), float(last[4]), float(last[5])
                 extra = "contacts %6d" % contacts
                 if name.endswith("profiled"):
                     # the timers accumulate over run 0 and the timed run; run 0 is one force evaluation
                     f = steps / (steps + 1) / sections["wall"]  # the timers measure wall time
                     extra += "  detection %.2f, force model %.2f of the loop" % (t_detect * f, t_model * f)
-            print("%-22s atoms %6d  %8.1f steps/CPU-s  pair %.3f s  fixes %.3f s  %s"
-                  % (name, atoms, steps / loop, sections.get("Pair", 0), sections.get("Modify", 0), extra), flush=True)
+            per_step = sorted(t[0] / t[1] for t in times[name])
+            spread = "spread %4.1f %%" % (100.0 * (per_step[-1] / per_step[0] - 1.0))
+            print("%-30s atoms %6d  %8.1f steps/CPU-s  %s  pair %.3f s  fixes %.3f s  %s"
+                  % (name, atoms, steps / loop, spread, sections.get("Pair", 0), sections.get("Modify", 0), extra),
+                  flush=True)
 
     beds = {}
     for ar in ("1.0", "0.5", "2.0"):
@@ -247,6 +259,11 @@ def main():
     best("ours AR 0.5 profiled", OURS_PROFILED, beds["0.5"])
     best("ours AR 2", OURS, beds["2.0"])
     best("ours AR 2 profiled", OURS_PROFILED, beds["2.0"])
+    if a.baseline:
+        for name, cfg, data in (("ours AR 1", OURS, spheres), ("ours AR 1 sphere style", OURS_SPHERE, sphere_file),
+                                ("ours AR 1 sphere mindlin", OURS_SPHERE_MINDLIN, sphere_file),
+                                ("ours AR 0.5", OURS, beds["0.5"]), ("ours AR 2", OURS, beds["2.0"])):
+            best("before: " + name, cfg, data, a.baseline)
     time_all()
 
     t = {k: v[0] / v[1] for k, v in results.items()}
@@ -274,6 +291,34 @@ def main():
               % (ar, (t[k] / contacts[k]) / (t["ours AR 1"] / contacts["ours AR 1"]), contacts[k], contacts["ours AR 1"]))
         print("time per step, ours AR %-3s / ours spheres (atom_style sphere): %.2f"
               % (ar, t[k] / t["ours AR 1 sphere style"]))
+    if a.baseline:
+        # the same ratios for both builds, each from the best run of each variant; the spread is
+        # that of the ratio over the rounds (the runs of one round share the machine's load)
+        def ratio_rounds(num, den):
+            return sorted((p[0] / p[1]) / (q[0] / q[1]) for p, q in zip(times[num], times[den]))
+
+        print()
+        print("%-58s %14s %14s" % ("ratio (time per step; best runs, [range over rounds])", "before", "after"))
+        rows = (("ours spheres, sphere-only mode / gran/hertz/history", "ours AR 1 sphere style", "gran/hertz/history"),
+                ("ours spheres, sphere mindlin / gran/hertz/history", "ours AR 1 sphere mindlin", "gran/hertz/history"),
+                ("ours spheres, sphere-only mode / granular mindlin", "ours AR 1 sphere style", "granular (mindlin)"),
+                ("ours AR 0.5 / ours spheres (atom_style ellipsoid)", "ours AR 0.5", "ours AR 1"),
+                ("ours AR 2 / ours spheres (atom_style ellipsoid)", "ours AR 2", "ours AR 1"),
+                ("ours AR 0.5 / ours spheres, sphere-only mode", "ours AR 0.5", "ours AR 1 sphere style"),
+                ("ours AR 2 / ours spheres, sphere-only mode", "ours AR 2", "ours AR 1 sphere style"))
+        for label, num, den in rows:
+            cells = []
+            for prefix in ("before: ", ""):
+                n_ = prefix + num
+                d_ = den if den.startswith("gran") else prefix + den
+                rr = ratio_rounds(n_, d_)
+                cells.append("%.2f [%.2f-%.2f]" % (t[n_] / t[d_], rr[0], rr[-1]))
+            print("%-58s %14s %14s" % (label, cells[0], cells[1]))
+        for ar in ("0.5", "2"):
+            k = "ours AR %s" % ar
+            print("time per step, %s, after / before: %.2f" % (k, t[k] / t["before: " + k]))
+        print("time per step, ours spheres sphere-only mode, after / before: %.2f"
+              % (t["ours AR 1 sphere style"] / t["before: ours AR 1 sphere style"]))
     print("(work files in %s)" % work)
 
 

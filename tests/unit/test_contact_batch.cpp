@@ -16,30 +16,18 @@
 
 #include <gtest/gtest.h>
 
+#include "random_geometry.h"
+
 #include <cmath>
 #include <cstring>
 #include <random>
 #include <vector>
 
 namespace ct = fluidbed::contact;
+using fluidbed_test::random_quat;
+using fluidbed_test::random_unit;
 
 namespace {
-
-ct::Vec3 random_unit(std::mt19937 &rng) {
-  std::normal_distribution<double> g(0.0, 1.0);
-  ct::Vec3 v{g(rng), g(rng), g(rng)};
-  const double s = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  for (double &c : v) c /= s;
-  return v;
-}
-
-ct::Quat random_quat(std::mt19937 &rng) {
-  std::normal_distribution<double> g(0.0, 1.0);
-  ct::Quat q{g(rng), g(rng), g(rng), g(rng)};
-  const double s = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  for (double &v : q) v /= s;
-  return q;
-}
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
 bool same_bits(const ct::Vec3 &a, const ct::Vec3 &b) {

@@ -21,33 +21,21 @@
 
 #include <gtest/gtest.h>
 
+#include "random_geometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
 
 namespace ct = fluidbed::contact;
+using fluidbed_test::random_quat;
+using fluidbed_test::random_unit;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
 double norm3(const ct::Vec3 &v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
-
-ct::Quat random_quat(std::mt19937 &rng) {
-  std::normal_distribution<double> g(0.0, 1.0);
-  ct::Quat q{g(rng), g(rng), g(rng), g(rng)};
-  const double s = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  for (double &v : q) v /= s;
-  return q;
-}
-
-ct::Vec3 random_unit(std::mt19937 &rng) {
-  std::normal_distribution<double> g(0.0, 1.0);
-  ct::Vec3 v{g(rng), g(rng), g(rng)};
-  const double s = norm3(v);
-  for (double &c : v) c /= s;
-  return v;
-}
 
 // largest |a - b| over the components, relative to the largest |b| (or an absolute floor)
 double rel_diff(const ct::Vec3 &a, const ct::Vec3 &b, double floor) {
