@@ -51,6 +51,8 @@ CASES = [
      "damping_prefactor must be 8"),
     ("pair_bad_advance", ELLIPSOIDS + "pair_style fluidbed/hertz/ellipsoid advance maybe\n",
      "advance must be yes or no, not 'maybe'"),
+    ("pair_bad_simd", ELLIPSOIDS + "pair_style fluidbed/hertz/ellipsoid simd avx\n",
+     "simd must be yes or no, not 'avx'"),
     ("pair_bad_profile", ELLIPSOIDS + "pair_style fluidbed/hertz/ellipsoid profile 1\n",
      "profile must be yes or no, not '1'"),
     ("pair_unknown_option", ELLIPSOIDS + "pair_style fluidbed/hertz/ellipsoid bogus 1\n",
