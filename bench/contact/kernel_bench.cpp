@@ -11,8 +11,10 @@
 //       src/USER-FLUIDBED/core/contact/*.cpp -o kernel_bench
 // run:   /tmp/kernel_bench [contacts=30000] [repeats=200]
 #include "contact/ellipsoid_contact.h"
+#include "contact/ellipsoid_contact_batch.h"
 #include "contact/hertz_mindlin.h"
 #include "contact/sphere_pair.h"
+#include "contact/sphere_pair_avx2.h"
 #include "contact/sphere_pair_sse2.h"
 
 #include <algorithm>
@@ -65,6 +67,24 @@ template <class F> double best_ns_per_contact(int n, int repeats, F &&kernel) {
     best = std::min(best, s);
   }
   return best / n * 1e9;
+}
+
+// the lanes of a SIMD batch from W consecutive sphere cases (histories h, 3 values each)
+template <int W>
+void fill_lanes(ct::SpherePairLanes<W> &b, const SphereCase *cases, double *h, const ct::ModelConstants &mc) {
+  for (int l = 0; l < W; ++l) {
+    const SphereCase &c = cases[l];
+    b.dx[l] = c.xj[0] - c.xi[0], b.dy[l] = c.xj[1] - c.xi[1], b.dz[l] = c.xj[2] - c.xi[2];
+    b.rsq[l] = b.dx[l] * b.dx[l] + b.dy[l] * b.dy[l] + b.dz[l] * b.dz[l];
+    b.ri[l] = c.ri, b.rj[l] = c.rj;
+    b.vix[l] = c.vi[0], b.viy[l] = c.vi[1], b.viz[l] = c.vi[2];
+    b.vjx[l] = c.vj[0], b.vjy[l] = c.vj[1], b.vjz[l] = c.vj[2];
+    b.wix[l] = c.wi[0], b.wiy[l] = c.wi[1], b.wiz[l] = c.wi[2];
+    b.wjx[l] = c.wj[0], b.wjy[l] = c.wj[1], b.wjz[l] = c.wj[2];
+    b.meff[l] = c.meff;
+    b.h[l] = h + 3 * l;
+    b.mc[l] = &mc;
+  }
 }
 
 }  // namespace
@@ -169,25 +189,26 @@ int main(int argc, char **argv) {
   t_sse2 = best_ns_per_contact(n, repeats, [&]() {
     for (int i = 0; i + 1 < n; i += 2) {
       ct::SpherePairBatch b;
-      for (int l = 0; l < 2; ++l) {
-        const SphereCase &c = spheres[i + l];
-        b.dx[l] = c.xj[0] - c.xi[0], b.dy[l] = c.xj[1] - c.xi[1], b.dz[l] = c.xj[2] - c.xi[2];
-        b.rsq[l] = b.dx[l] * b.dx[l] + b.dy[l] * b.dy[l] + b.dz[l] * b.dz[l];
-        b.ri[l] = c.ri, b.rj[l] = c.rj;
-        b.vix[l] = c.vi[0], b.viy[l] = c.vi[1], b.viz[l] = c.vi[2];
-        b.vjx[l] = c.vj[0], b.vjy[l] = c.vj[1], b.vjz[l] = c.vj[2];
-        b.wix[l] = c.wi[0], b.wiy[l] = c.wi[1], b.wiz[l] = c.wi[2];
-        b.wjx[l] = c.wj[0], b.wjy[l] = c.wj[1], b.wjz[l] = c.wj[2];
-        b.meff[l] = c.meff;
-        b.h[l] = &hist[3 * (i + l)];
-        b.mc[l] = &mc;
-      }
+      fill_lanes(b, &spheres[i], &hist[3 * i], mc);
       ct::SpherePairForces f[2];
       ct::evaluate_sphere_pairs_sse2(b, options, dt, f);
       sink += f[0].force_i[0] + f[1].torque_i[1];
     }
   });
 #endif
+  double t_avx2 = 0.0;
+  if (ct::sphere_pairs_avx2_supported()) {
+    reset(spheres);
+    t_avx2 = best_ns_per_contact(n, repeats, [&]() {
+      for (int i = 0; i + 3 < n; i += 4) {
+        ct::SpherePairBatch4 b;
+        fill_lanes(b, &spheres[i], &hist[3 * i], mc);
+        ct::SpherePairForces f[4];
+        ct::evaluate_sphere_pairs_avx2(b, options, dt, f);
+        sink += f[0].force_i[0] + f[3].torque_i[1];
+      }
+    });
+  }
   reset(spheres);
   const double t_general = best_ns_per_contact(n, repeats, [&]() {
     for (int i = 0; i < n; ++i) {
@@ -217,6 +238,28 @@ int main(int argc, char **argv) {
       sink += g.overlap;
     }
   });
+  // the same four at a time (AVX2 kernel; lanes it leaves go through the scalar detector)
+  double t_batch = 0.0;
+  long long batch_done = 0;
+  if (ct::warm_batch_supported()) {
+    t_batch = best_ns_per_contact(n, repeats, [&]() {
+      for (int i = 0; i + 3 < n; i += 4) {
+        ct::WarmDetectionBatch b;
+        for (int l = 0; l < 4; ++l) {
+          b.a[l] = &ellipsoids[i + l].a;
+          b.b[l] = &ellipsoids[i + l].b;
+          b.warm[l] = ellipsoids[i + l].warm;
+        }
+        ct::ContactGeometry g[4];
+        const unsigned done = ct::detect_warm_batch(b, 4, detector.settings(), detector.counters(), g);
+        for (int l = 0; l < 4; ++l) {
+          if (!(done & (1u << l))) detector.detect_into(ellipsoids[i + l].a, ellipsoids[i + l].b, &ellipsoids[i + l].warm, g[l]);
+          else ++batch_done;
+          sink += g[l].overlap;
+        }
+      }
+    });
+  }
   const double t_ellipsoid = best_ns_per_contact(n, repeats, [&]() {
     for (int i = 0; i < n; ++i) {
       EllipsoidCase &c = ellipsoids[i];
@@ -230,8 +273,11 @@ int main(int argc, char **argv) {
   std::printf("contacts %d, best of %d repeats, ns per contact:\n", n, repeats);
   std::printf("  spheres, fused kernel (sphere_pair.h)          %7.1f\n", t_fused);
   std::printf("  spheres, SSE2 kernel, two contacts at once     %7.1f\n", t_sse2);
+  std::printf("  spheres, AVX2 kernel, four contacts at once    %7.1f\n", t_avx2);
   std::printf("  spheres, closed form + general model           %7.1f\n", t_general);
   std::printf("  spheroids AR 0.5/2, warm-started detection     %7.1f\n", t_detect);
+  std::printf("  spheroids AR 0.5/2, detection, 4 lanes (AVX2)  %7.1f  (%.3f of the lanes in the batch)\n", t_batch,
+              double(batch_done) / double(repeats) / double(n));
   std::printf("  spheroids AR 0.5/2, detection + general model  %7.1f\n", t_ellipsoid);
   std::printf("  ratio spheroid contact / fused sphere contact  %7.2f\n", t_ellipsoid / t_fused);
   std::printf("  Newton iterations per detection %.3f  (checksum %g)\n",

@@ -57,6 +57,7 @@ class PairFluidbedHertzEllipsoid : public Pair {
   double counted[NOUT];  // this rank's share of the cumulative counters
   bool profile;          // time detection and force model (pair_style keyword profile)
   bool advance;          // skip pairs apart by their margins (pair_style keyword advance)
+  bool simd;             // four-lane warm-started detection when the CPU has AVX2 (keyword simd)
   double **omega;        // angular velocity of owned + ghost atoms, from angmom
   double *bounding;      // largest semi-axis of owned + ghost atoms (bounding-sphere test)
   int *prepared_index;   // owned + ghost: index into prepared, -1 for a sphere (closed forms)
@@ -79,7 +80,7 @@ class PairFluidbedHertzEllipsoid : public Pair {
   fluidbed::contact::InteractionCoefficients &coeff_of(int i, int j);
   void update_per_atom_kinematics();
   template <bool PROFILE> void compute_pairs();
-  template <bool PROFILE> void compute_sphere_pairs();
+  template <bool PROFILE, int W> void compute_sphere_pairs();
   void apply_contact(double **f, double **torque, int i, int j, const fluidbed::contact::Vec3 &force_i,
                      const fluidbed::contact::Vec3 &torque_i, const fluidbed::contact::Vec3 &torque_j,
                      double delx, double dely, double delz);
