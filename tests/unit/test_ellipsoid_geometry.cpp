@@ -87,8 +87,8 @@ TEST(EllipsoidGeometry, SphereSphericityNeverExceedsOne)
     EXPECT_NEAR(phi, 1.0, 1e-14) << "r=" << r;
   }
   EXPECT_LE(geo::sphericity(geo::Ellipsoid{{3.5e-3, 3.5e-3, 3.5e-3}}), 1.0);
-  EXPECT_LE(geo::sphericity(1.0), 1.0);
-  EXPECT_NEAR(geo::sphericity(1.0), 1.0, 1e-14);
+  EXPECT_LE(geo::spheroid::sphericity(1.0), 1.0);
+  EXPECT_NEAR(geo::spheroid::sphericity(1.0), 1.0, 1e-14);
 }
 
 TEST(EllipsoidGeometry, SpheroidSurfaceMatchesQuadrature)
