@@ -8,6 +8,7 @@ is steady, and reduce the time series of the steady window to one row per (AR, U
   sd(dp/W)    its standard deviation over the window (the pressure-gradient fluctuation, Fig. 4-3d),
   eps         bed voidage from the particles, 1 - V_s/(A h) with h = 2 <z> (Fig. 4-10),
   theta       mean orientation angle between the symmetry axis and z (Figs. 4-15, 4-16),
+  theta_xz    the same for the axis projected on the x-z plane (last dump; spheres: a body axis),
   entrained   particles more than 2 dv above the bed top in the last dump (the top: the first 2 dv
               slab with a solids fraction below 0.05, scanning up from the floor; Fig. 4-2).
 and per AR: U_mf (intersection of the packed-bed branch with dp/W = 1, see README "Methods"),
@@ -224,10 +225,11 @@ def reduce_run(args, ar, u0):
             simt += b - a
     ergun = ergun_dp(u0, mean(column(w, "eps")), mean(h), ar) / Wb
     ent, top = entrained_from_dump(d)
+    th3, thxz = angles_from_dump(d)
     return dict(AR=ar, U0=u0, t_end=t, window=args.window, steady=int(nd), dpW=mean(dpw), dpW_sd=sd(dpw),
                 dpW_ergun=ergun, dp_over_ergun=mean(dpw) / ergun,
                 eps=mean(column(w, "eps")), eps_sd=sd(column(w, "eps")), h_bed=mean(h), theta=mean(column(w, "theta")),
-                entrained=ent, bed_top=top, above_h_3dv=mean(column(w, "nent")), contacts=mean(column(w, "contacts")),
+                theta_xz=thxz, theta_axis_3d=th3, entrained=ent, bed_top=top, above_h_3dv=mean(column(w, "nent")), contacts=mean(column(w, "contacts")),
                 wall_per_sim_s=(wall / simt if simt > 0 else float("nan")), npart=args.npart)
 
 
@@ -235,10 +237,9 @@ def entrained_from_dump(d, slab=2.0, phi_min=0.05):
     """Particles in the freeboard of the last dump of a run: scanning slabs of `slab` dv upward from the
     floor, the bed ends at the first slab whose solids fraction is below phi_min; the particles above
     that slab (more than `slab` dv above the bed top: not the rough surface) are entrained (thesis Fig. 4-2). Returns (count, bed top) or (nan, nan) without a dump."""
-    dumps = glob.glob(os.path.join(d, "run.dump.*"))
-    if not dumps:
+    path = last_dump(d)
+    if not path:
         return float("nan"), float("nan")
-    path = max(dumps, key=lambda p: int(p.rsplit(".", 1)[1]))
     with open(path) as f:
         lines = f.read().splitlines()
     j = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
@@ -258,6 +259,39 @@ def entrained_from_dump(d, slab=2.0, phi_min=0.05):
         if top > z[-1]:
             break
     return float(sum(1 for x in z if x >= top + dz)), top
+
+
+def last_dump(d):
+    dumps = glob.glob(os.path.join(d, "run.dump.*"))
+    return max(dumps, key=lambda p: int(p.rsplit(".", 1)[1])) if dumps else None
+
+
+def angles_from_dump(d):
+    """Mean orientation angles of the last dump of a run, from the quaternions: of the body z axis (the
+    symmetry axis of `set shape 2r 2r 2a`; for a sphere an arbitrary body axis, as the thesis' vector
+    OA) with the lab z axis in 3-D, and of its projection on the x-z plane (the plane of the thesis'
+    2-D pictures) with z. Both folded into [0, 90] deg. Isotropic axes give 57.3 and 45 deg."""
+    path = last_dump(d)
+    if not path:
+        return float("nan"), float("nan")
+    with open(path) as f:
+        lines = f.read().splitlines()
+    j = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    cols = lines[j].split()[2:]
+    iw, ii, ij, ik = (cols.index("c_q[%d]" % n) for n in (1, 2, 3, 4))
+    a3, axz, n = 0.0, 0.0, 0
+    for l in lines[j + 1:]:
+        v = l.split()
+        if not v:
+            continue
+        qw, qi, qj, qk = (float(v[k]) for k in (iw, ii, ij, ik))
+        # third column of the rotation matrix: the body z axis in the lab frame
+        ux, uz = 2 * (qi * qk + qw * qj), 1 - 2 * (qi * qi + qj * qj)
+        uy = 2 * (qj * qk - qw * qi)
+        a3 += math.degrees(math.acos(min(1.0, abs(uz) / math.sqrt(ux * ux + uy * uy + uz * uz))))
+        axz += math.degrees(math.atan2(abs(ux), abs(uz)))
+        n += 1
+    return (a3 / n, axz / n) if n else (float("nan"), float("nan"))
 
 
 def umf_from_curve(pts):
@@ -401,11 +435,11 @@ def publish(args):
 def write_markdown(args, rows, summary):
     """tables.md: the per-run and per-AR tables for examples/RESULTS.md"""
     with open(os.path.join(args.out, "tables.md"), "w") as f:
-        f.write("    AR    U0 m/s  t_end s  dp/W    sd(dp/W)  dp/Ergun  eps     h_bed m  theta deg  entrained  wall s/sim s\n")
+        f.write("    AR    U0 m/s  t_end s  dp/W    sd(dp/W)  dp/Ergun  eps     h_bed m  theta  theta_xz  entrained  wall s/sim s\n")
         for r in rows:
-            f.write("    %-5s %-7g %-8.2f %-7.3f %-9.4f %-9.3f %-7.3f %-8.3f %-10.1f %-10.1f %.0f\n" % (
+            f.write("    %-5s %-7g %-8.2f %-7.3f %-9.4f %-9.3f %-7.3f %-8.3f %-6.1f %-9.1f %-10.0f %.0f\n" % (
                 ar_label(r["AR"]), r["U0"], r["t_end"], r["dpW"], r["dpW_sd"], r["dp_over_ergun"], r["eps"], r["h_bed"],
-                r["theta"], r["entrained"], r["wall_per_sim_s"]))
+                r["theta"], r["theta_xz"], r["entrained"], r["wall_per_sim_s"]))
         f.write("\n    AR    sphericity  U_mf m/s  U_tran m/s  U_tran/U_mf (thesis)  RZ U_e m/s  RZ n\n")
         for x in summary:
             f.write("    %-5s %-11.3f %-9s %-11s %-21s %-11s %s\n" % (
