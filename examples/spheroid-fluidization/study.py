@@ -237,14 +237,11 @@ def entrained_from_dump(d, slab=2.0, phi_min=0.05):
     """Particles in the freeboard of the last dump of a run: scanning slabs of `slab` dv upward from the
     floor, the bed ends at the first slab whose solids fraction is below phi_min; the particles above
     that slab (more than `slab` dv above the bed top: not the rough surface) are entrained (thesis Fig. 4-2). Returns (count, bed top) or (nan, nan) without a dump."""
-    path = last_dump(d)
-    if not path:
+    cols, atoms = read_last_dump(d)
+    if not atoms:
         return float("nan"), float("nan")
-    with open(path) as f:
-        lines = f.read().splitlines()
-    j = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
-    iz = lines[j].split()[2:].index("z")
-    z = sorted(float(l.split()[iz]) for l in lines[j + 1:] if l.strip())
+    iz = cols.index("z")
+    z = sorted(float(v[iz]) for v in atoms)
     dz = slab * P["dv"]
     vslab = P["W"] * P["D"] * dz
     vp = math.pi / 6 * P["dv"] ** 3
@@ -261,9 +258,15 @@ def entrained_from_dump(d, slab=2.0, phi_min=0.05):
     return float(sum(1 for x in z if x >= top + dz)), top
 
 
-def last_dump(d):
+def read_last_dump(d):
+    """(column names, rows of split fields) of the last dump of a run; ([], []) without one."""
     dumps = glob.glob(os.path.join(d, "run.dump.*"))
-    return max(dumps, key=lambda p: int(p.rsplit(".", 1)[1])) if dumps else None
+    if not dumps:
+        return [], []
+    with open(max(dumps, key=lambda p: int(p.rsplit(".", 1)[1]))) as f:
+        lines = f.read().splitlines()
+    j = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    return lines[j].split()[2:], [l.split() for l in lines[j + 1:] if l.strip()]
 
 
 def angles_from_dump(d):
@@ -271,19 +274,12 @@ def angles_from_dump(d):
     symmetry axis of `set shape 2r 2r 2a`; for a sphere an arbitrary body axis, as the thesis' vector
     OA) with the lab z axis in 3-D, and of its projection on the x-z plane (the plane of the thesis'
     2-D pictures) with z. Both folded into [0, 90] deg. Isotropic axes give 57.3 and 45 deg."""
-    path = last_dump(d)
-    if not path:
+    cols, atoms = read_last_dump(d)
+    if not atoms:
         return float("nan"), float("nan")
-    with open(path) as f:
-        lines = f.read().splitlines()
-    j = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
-    cols = lines[j].split()[2:]
     iw, ii, ij, ik = (cols.index("c_q[%d]" % n) for n in (1, 2, 3, 4))
     a3, axz, n = 0.0, 0.0, 0
-    for l in lines[j + 1:]:
-        v = l.split()
-        if not v:
-            continue
+    for v in atoms:
         qw, qi, qj, qk = (float(v[k]) for k in (iw, ii, ij, ik))
         # third column of the rotation matrix: the body z axis in the lab frame
         ux, uz = 2 * (qi * qk + qw * qj), 1 - 2 * (qi * qi + qj * qj)
