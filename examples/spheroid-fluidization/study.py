@@ -418,6 +418,7 @@ def publish(args):
     os.makedirs(dest, exist_ok=True)
     import shutil
     for f in glob.glob(os.path.join(args.out, "*.csv")) + glob.glob(os.path.join(args.out, "*.png")) + \
+            glob.glob(os.path.join(args.out, "tables.md")) + \
             glob.glob(os.path.join(args.out, "log.pour.*")):
         shutil.copy2(f, dest)
     for d in glob.glob(os.path.join(args.out, "AR*.U*")):
