@@ -37,6 +37,9 @@ import time
 
 here = os.path.dirname(os.path.abspath(__file__))
 repo = os.path.abspath(os.path.join(here, "..", ".."))
+sys.path.insert(0, os.path.join(repo, "tools"))
+import fluidbed_study as fs  # noqa: E402  (shared runner helpers: lmp command, series, statistics)
+from fluidbed_study import mean, sd  # noqa: E402
 
 # thesis Table 4-2 (potentials/thesis-ch4-liquid-mono-spheroids.lmp)
 P = dict(rhop=2160.3, dv=9.525e-3, rhof=1000.0, mu=1.0e-3, W=0.127, D=4 * 9.525e-3, N=4500)
@@ -52,10 +55,6 @@ THESIS = {
 RATE = {1.0: 1.1e6, "spheroid": 6.0e5}
 
 
-def fmt_ar(ar):
-    return ("%.2f" % ar).rstrip("0").rstrip(".") if ar != 1.0 else "1.0"
-
-
 def ar_label(ar):
     s = "%g" % ar
     return s + ".0" if "." not in s else s
@@ -69,28 +68,9 @@ def run_label(ar, u0):
     return "AR%s.U%.3f" % (ar_label(ar), u0)
 
 
-def lmp_cmd(args, np_):
-    lmp = args.lmp or os.environ.get("FLUIDBED_LMP") or os.path.join(repo, "build", "lmp")
-    if np_ > 1:
-        return [os.environ.get("FLUIDBED_MPIRUN") or os.path.join(repo, "tools", "build", "mpirun.sh"), str(np_), lmp]
-    return [lmp]
-
-
-def read_series(path):
-    """Rows of a fix print series, deduplicated by step (a resumed run rewrites rows after its checkpoint)."""
-    rows = {}
-    if not os.path.exists(path):
-        return []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#") or not line.strip():
-                continue
-            v = line.split()
-            try:
-                rows[int(v[0])] = [float(x) for x in v]
-            except ValueError:
-                continue
-    return [rows[k] for k in sorted(rows)]
+def series_rows(path):
+    """rows of a run's series, deduplicated by step (fluidbed_study.read_series)"""
+    return fs.read_series(path)[1]
 
 
 COLS = ["step", "t", "U0", "dp", "dpavg", "Wb", "eps", "eps_cells", "h", "ztop", "nent", "theta", "contacts"]
@@ -103,17 +83,6 @@ def column(rows, name):
 
 def window(rows, t0, t1):
     return [r for r in rows if t0 < r[1] <= t1 + 1e-9]
-
-
-def mean(x):
-    return sum(x) / len(x) if x else float("nan")
-
-
-def sd(x):
-    if len(x) < 2:
-        return float("nan")
-    m = mean(x)
-    return math.sqrt(sum((v - m) ** 2 for v in x) / (len(x) - 1))
 
 
 def steady(rows, args):
@@ -132,11 +101,6 @@ def steady(rows, args):
     return abs(mean(b) - mean(a)) <= args.steady * mean(b) and abs(mean(tb) - mean(ta)) <= args.steady_theta, t
 
 
-def latest_checkpoint(d, label):
-    c = [p for p in glob.glob(os.path.join(d, label + ".check.*.restart")) if os.path.getsize(p) > 0]
-    return max(c, key=os.path.getmtime) if c else None
-
-
 def log(msg):
     print("[spheroid-fluidization] " + msg, flush=True)
 
@@ -148,7 +112,7 @@ def pour(args, ar):
         return f
     log("AR %s: pouring %d particles (in.pour)" % (ar_label(ar), args.npart))
     t0 = time.time()
-    cmd = lmp_cmd(args, args.np) + ["-in", os.path.join(here, "in.pour"), "-var", "AR", ar_label(ar), "-var", "npart",
+    cmd = fs.lmp_cmd(args.lmp, args.np) + ["-in", os.path.join(here, "in.pour"), "-var", "AR", ar_label(ar), "-var", "npart",
                                      str(args.npart), "-var", "potdir", os.path.join(repo, "potentials"), "-var",
                                      "outdir", out, "-var", "dtdem", str(args.dt), "-log",
                                      os.path.join(out, "log.pour.AR%s.N%d" % (ar_label(ar), args.npart))]
@@ -167,7 +131,7 @@ def fluidize(args, ar, u0):
     if os.path.exists(done):
         if not args.recheck:
             return d
-        ok, t = steady(read_series(series), args)
+        ok, t = steady(series_rows(series), args)
         if ok or t >= args.tmax - 1e-9:
             return d
         log("%s: not steady by the current criterion at t = %.2f s: continuing" % (run_label(ar, u0), t))
@@ -175,17 +139,17 @@ def fluidize(args, ar, u0):
     start = pour(args, ar)
     wall0 = time.time()
     while True:
-        rows = read_series(series)
+        rows = series_rows(series)
         ok, t = steady(rows, args)
         if ok or t >= args.tmax - 1e-9:
             with open(done, "w") as f:
                 f.write("steady %s t %.4f\n" % (ok, t))
             log("%s: %s at t = %.2f s" % (run_label(ar, u0), "steady" if ok else "tmax reached", t))
             return d
-        ck = latest_checkpoint(d, label)
+        ck = fs.latest_checkpoint(d, label)
         tend = min(args.tmax, max(args.tmin, t + args.chunk))
         log("%s: running to t = %.2f s (from %s)" % (run_label(ar, u0), tend, "checkpoint" if ck else "packed bed"))
-        cmd = lmp_cmd(args, args.np) + [
+        cmd = fs.lmp_cmd(args.lmp, args.np) + [
             "-in", os.path.join(here, "in.fluidize"), "-var", "start", ck or start, "-var", "U0", "%.6g" % u0,
             "-var", "tend", "%.6g" % tend, "-var", "potdir", os.path.join(repo, "potentials"), "-var", "outdir", d,
             "-var", "label", label, "-var", "dtdem", str(args.dt), "-var", "every", str(args.every),
@@ -203,7 +167,7 @@ def fluidize(args, ar, u0):
 
 def reduce_run(args, ar, u0):
     d = os.path.join(args.out, run_label(ar, u0))
-    rows = read_series(os.path.join(d, "run.series.txt"))
+    rows = series_rows(os.path.join(d, "run.series.txt"))
     if not rows:
         return None
     t = rows[-1][1]
@@ -342,8 +306,7 @@ def rz_fit(args, rows):
     pts = [(r["U0"], r["eps"]) for r in rows if r["dpW"] >= 0.95 and r["eps"] < 0.95]
     if len(pts) < 2:
         return None
-    tool = os.environ.get("FLUIDBED_TOOL") or os.path.join(os.path.dirname(
-        args.lmp or os.environ.get("FLUIDBED_LMP") or os.path.join(repo, "build", "lmp")), "fluidbed-tool")
+    tool = fs.tool_path(args.lmp)
     f = os.path.join(args.out, ".rz.tmp")
     with open(f, "w") as fh:
         fh.write("U0,eps\n")
