@@ -17,7 +17,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_dummy.h"
-#include "fix_neigh_history.h"
+#include "fix_fluidbed_neigh_history.h"
 #include "math_const.h"
 #include "force.h"
 #include "memory.h"
@@ -51,7 +51,8 @@ static const char *const STYLE = "pair fluidbed/hertz/ellipsoid";
 PairFluidbedHertzEllipsoid::PairFluidbedHertzEllipsoid(LAMMPS *lmp) :
     Pair(lmp), profile(false), advance(true), simd(true), omega(nullptr), bounding(nullptr), prepared_index(nullptr), nmax_omega(0),
     x_reference(nullptr), q_reference(nullptr), motion(nullptr), reference_build(-1), reference_nall(-1),
-    skip_valid(false), fix_history(nullptr), avec(nullptr), sphere_style(false)
+    skip_valid(false), fix_history(nullptr), avec(nullptr), sphere_style(false), track_images(false),
+    history_stride(kHistorySize)
 {
   single_enable = 0;
   no_virial_fdotr_compute = 1;
@@ -220,19 +221,6 @@ void PairFluidbedHertzEllipsoid::init_style()
 
   fluidbed_compat::request_history_list(neighbor, this, instance_me);
 
-  if (fix_history == nullptr) {
-    // spheres (atom_style sphere) need no warm-start normal: the tangential displacement only
-    auto cmd = fmt::format("NEIGH_HISTORY_FBHE{} all NEIGH_HISTORY {}", instance_me,
-                           sphere_style ? kSphereHistorySize : kHistorySize);
-    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
-        "NEIGH_HISTORY_FBHE_DUMMY" + std::to_string(instance_me), cmd, 1));
-    fix_history->pair = this;
-  } else {
-    int ifix = modify->find_fix("NEIGH_HISTORY_FBHE" + std::to_string(instance_me));
-    if (ifix < 0) error->all(FLERR, "{}: could not find its fix neigh history", STYLE);
-    fix_history = dynamic_cast<FixNeighHistory *>(modify->fix[ifix]);
-  }
-
   // largest semi-axis per type: neighbour cutoff = bounding-sphere sum
   const int ntypes = atom->ntypes;
   std::vector<double> local(ntypes + 1, 0.0);
@@ -256,6 +244,44 @@ void PairFluidbedHertzEllipsoid::init_style()
   if (anybad)
     error->all(FLERR, "{} requires every particle to have an ellipsoid shape (set shape ...)", STYLE);
   MPI_Allreduce(local.data(), max_bounding_radius.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+
+  // a particle can touch another particle and its periodic image at once when a period is below
+  // twice the contact range: then the contacts are told apart by their separation vectors
+  const double range = contact_range();
+  bool short_period = false;
+  for (int d = 0; d < 3; d++) short_period |= domain->periodicity[d] && domain->prd[d] < 2.0 * range;
+  const int model_history = sphere_style ? kSphereHistorySize : kHistorySize;
+  if (fix_history == nullptr) {
+    // spheres (atom_style sphere) need no warm-start normal: the tangential displacement only
+    track_images = short_period;
+    history_stride = model_history + (track_images ? 3 : 0);
+    auto cmd = fmt::format("NEIGH_HISTORY_FBHE{} all {} {}", instance_me,
+                           track_images ? "FLUIDBED_NEIGH_HISTORY" : "NEIGH_HISTORY", history_stride);
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
+        "NEIGH_HISTORY_FBHE_DUMMY" + std::to_string(instance_me), cmd, 1));
+    fix_history->pair = this;
+    if (track_images && comm->me == 0)
+      utils::logmesg(lmp, "{}: a periodic box length is below twice the contact range ({}): the contact "
+                     "history is kept per periodic image of a partner\n", STYLE, 2.0 * range);
+  } else {
+    int ifix = modify->find_fix("NEIGH_HISTORY_FBHE" + std::to_string(instance_me));
+    if (ifix < 0) error->all(FLERR, "{}: could not find its fix neigh history", STYLE);
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->fix[ifix]);
+    if (short_period && !track_images)
+      error->all(FLERR, "{}: the periodic box became shorter than twice the contact range ({}) after the first "
+                 "run, which set up the contact history without periodic images; define the box (or the "
+                 "shapes) before the first run", STYLE, 2.0 * range);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairFluidbedHertzEllipsoid::contact_range() const
+{
+  double range = 0.0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = 1; j <= atom->ntypes; j++) range = MAX(range, max_bounding_radius[i] + max_bounding_radius[j]);
+  return range;
 }
 
 /* ----------------------------------------------------------------------
@@ -265,16 +291,14 @@ void PairFluidbedHertzEllipsoid::init_style()
 
 void PairFluidbedHertzEllipsoid::setup()
 {
-  // a particle within the contact range of a particle and of its periodic image at once (period < 2 x
-  // range) would have two contacts with one partner sharing one history: refuse
-  double range = 0.0;
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = 1; j <= atom->ntypes; j++) range = MAX(range, max_bounding_radius[i] + max_bounding_radius[j]);
+  // a period below the contact range: a particle could touch its own periodic image (the history
+  // is kept per image of another particle, track_images, but not for a particle and itself)
+  const double range = contact_range();
   for (int d = 0; d < 3; d++)
-    if (domain->periodicity[d] && domain->prd[d] < 2.0 * range)
-      error->all(FLERR, "{}: the periodic box length in {} ({}) is below twice the contact range (2 x {}): a particle "
-                 "could touch another particle and its periodic image at once; make the box at least {} long",
-                 STYLE, "xyz"[d], domain->prd[d], range, 2.0 * range);
+    if (domain->periodicity[d] && domain->prd[d] < range)
+      error->all(FLERR, "{}: the periodic box length in {} ({}) is below the contact range ({}): a particle "
+                 "could touch its own periodic image; make the box at least {} long",
+                 STYLE, "xyz"[d], domain->prd[d], range, range);
 
   // shortest Rayleigh time over the particles (smallest semi-axis, the particle's density, its type's E, nu)
   double tmin = 1e300;
@@ -461,6 +485,8 @@ template <bool PROFILE, int W> void PairFluidbedHertzEllipsoid::compute_sphere_p
   int **firstneigh = list->firstneigh;
   int **firsttouch = fix_history->firstflag;
   double **firsthistory = fix_history->firstvalue;
+  const int stride = history_stride;
+  const bool track = track_images;
 
   double contacts = 0.0, model_time = 0.0;
   using Clock = std::chrono::steady_clock;
@@ -535,7 +561,7 @@ template <bool PROFILE, int W> void PairFluidbedHertzEllipsoid::compute_sphere_p
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      double *history = &allhistory[kSphereHistorySize * jj];
+      double *history = &allhistory[stride * jj];
       const double delx = xi0 - x[j][0], dely = xi1 - x[j][1], delz = xi2 - x[j][2];
       const double rsq = delx * delx + dely * dely + delz * delz;
       const double reach = r_i + radius[j];
@@ -547,6 +573,11 @@ template <bool PROFILE, int W> void PairFluidbedHertzEllipsoid::compute_sphere_p
         continue;
       }
       if (touch[jj] == 0) history[0] = history[1] = history[2] = 0.0;  // a new contact
+      if (track) {  // the separation x_j - x_i that tells periodic images of j apart
+        history[kSphereHistorySize] = -delx;
+        history[kSphereHistorySize + 1] = -dely;
+        history[kSphereHistorySize + 2] = -delz;
+      }
 #ifdef FLUIDBED_SPHERE_PAIR_SSE2
       if (batched) {  // queue the pair; W queued pairs run as one batch
         const int l = queued++;
@@ -607,9 +638,11 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
   int **firstneigh = list->firstneigh;
   int **firsttouch = fix_history->firstflag;
   double **firsthistory = fix_history->firstvalue;
+  const int stride = history_stride;
+  const bool track = track_images;
 
   double contacts = 0.0;
-  double weighted[NOUT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  double weighted[NOUT] = {};
   using Clock = std::chrono::steady_clock;
   auto seconds = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double>(b - a).count();
@@ -726,7 +759,7 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
         // loop), all of them only for a pair that the margin test below will not skip
         const int jn = jlist[jj + 2] & NEIGHMASK;
         __builtin_prefetch(&motion[jn]);
-        if (touch[jj + 2] || !(allhistory[kHistorySize * (jj + 2)] > 0.0)) {
+        if (touch[jj + 2] || !(allhistory[stride * (jj + 2)] > 0.0)) {
           __builtin_prefetch(x[jn]);
           __builtin_prefetch(v[jn]);
           __builtin_prefetch(omega[jn]);
@@ -738,7 +771,7 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
         }
       }
 #endif
-      double *history = &allhistory[kHistorySize * jj];
+      double *history = &allhistory[stride * jj];
       // conservative advancement of a pair apart: history[0] holds the margin M = g - mu_i - mu_j
       // (g = -f(n) the gap along its separating direction n when last tested, mu the motion
       // bounds then). Since f along a fixed n changes by at most the change of the two support
@@ -756,12 +789,17 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
         if (touch[jj] || history[0] != 0.0 || history[3] != 0.0 || history[4] != 0.0 ||
             history[5] != 0.0) {
           touch[jj] = 0;
-          for (int k = 0; k < kHistorySize; k++) history[k] = 0.0;
+          for (int k = 0; k < stride; k++) history[k] = 0.0;
         }
         continue;
       }
       if (ellipsoid[j] < 0)
         error->one(FLERR, "{}: atom {} has no ellipsoid shape", STYLE, atom->tag[j]);
+      if (track) {  // the separation x_j - x_i that tells periodic images of j apart
+        history[kHistorySize] = -delx;
+        history[kHistorySize + 1] = -dely;
+        history[kHistorySize + 2] = -delz;
+      }
       // pairs across ranks are computed twice with newton off: count each half
       const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
       const ct::Vec3 x_j{x[j][0], x[j][1], x[j][2]};
@@ -869,6 +907,9 @@ void PairFluidbedHertzEllipsoid::publish_outputs(double contacts)
   pvector[OUT_MULTISTARTS] = counted[OUT_MULTISTARTS];
   pvector[OUT_FALLBACKS] = counted[OUT_FALLBACKS];
   pvector[OUT_FAILURES] = counted[OUT_FAILURES];
+  auto *images = track_images ? dynamic_cast<FixFluidbedNeighHistory *>(fix_history) : nullptr;
+  pvector[OUT_IMAGES_REMATCHED] = images ? static_cast<double>(images->rematched()) : 0.0;
+  pvector[OUT_IMAGES_RESET] = images ? static_cast<double>(images->unmatched()) : 0.0;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -44,8 +44,20 @@ class PairFluidbedHertzEllipsoid : public Pair {
   // atom_style sphere: the tangential displacement only
   static constexpr int kSphereHistorySize = fluidbed::contact::kTangentialHistorySize;
   // pvector: contacts now, multi-starts, fallbacks, failures (cumulative since the pair was defined),
-  // and with "profile yes" the CPU seconds spent in contact detection and in the force model
-  enum { OUT_CONTACTS, OUT_MULTISTARTS, OUT_FALLBACKS, OUT_FAILURES, OUT_DETECT_TIME, OUT_MODEL_TIME, NOUT };
+  // and with "profile yes" the CPU seconds spent in contact detection and in the force model; in a
+  // periodic box shorter than twice the contact range, the neighbour images that took the stored
+  // contact of another image of their partner (rematched) and those left without one (reset)
+  enum {
+    OUT_CONTACTS,
+    OUT_MULTISTARTS,
+    OUT_FALLBACKS,
+    OUT_FAILURES,
+    OUT_DETECT_TIME,
+    OUT_MODEL_TIME,
+    OUT_IMAGES_REMATCHED,
+    OUT_IMAGES_RESET,
+    NOUT
+  };
 
  protected:
   fluidbed::contact::ModelOptions options;
@@ -75,6 +87,12 @@ class PairFluidbedHertzEllipsoid : public Pair {
   class FixNeighHistory *fix_history;
   class AtomVecEllipsoid *avec;
   bool sphere_style;  // atom_style sphere (radius, omega): every atom a sphere
+  // a periodic box shorter than twice the contact range: the history of each contact also holds
+  // its separation vector (3 values after the model's), so that FixFluidbedNeighHistory keeps the
+  // contacts with two periodic images of one partner apart
+  bool track_images;
+  int history_stride;  // values per neighbour: kHistorySize or kSphereHistorySize, + 3 if track_images
+  double contact_range() const;  // the largest sum of two types' bounding radii
 
   void allocate();
   fluidbed::contact::InteractionCoefficients &coeff_of(int i, int j);

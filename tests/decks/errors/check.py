@@ -142,8 +142,9 @@ COMBINATIONS = [
      "compute s all fluidbed/shape\ndump dd all custom 1 shape.dump id c_s[1] c_s[7]\nrun 0\n",
      "descriptors are not finite in double precision"),
     ("pair_periodic_self_contact", SPHERES.replace("boundary f f f", "boundary p p f")
-     .replace("block 0 1 0 1 0 1", "block 0 0.015 0 0.1 0 0.1").replace("single 0.5 0.5 0.5", "single 0.007 0.05 0.05")
-     + PAIR + "run 0\n", "periodic box length in x (0.015) is below twice the contact range"),
+     .replace("block 0 1 0 1 0 1", "block 0 0.008 0 0.1 0 0.1").replace("single 0.5 0.5 0.5", "single 0.004 0.05 0.05")
+     + PAIR + "run 0\n", "periodic box length in x (0.008) is below the contact range (0.01): a particle could touch "
+     "its own periodic image"),
     ("wall_periodic_direction", SPHERES.replace("boundary f f f", "boundary p p f") + WALL + "xplane 0 NULL\nrun 0\n",
      "xplane wall in the periodic direction x"),
 ]
