@@ -17,6 +17,12 @@ import subprocess
 import time
 
 repo = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+STARTED = time.time()  # the wall-time budget of a study counts from its start (this module's import)
+
+
+def budget_used(budget):
+    """True when a study's wall-time budget (seconds since it started; 0: none) is used up."""
+    return budget > 0 and time.time() - STARTED > budget
 
 
 def lmp_path(lmp=None):
@@ -163,17 +169,19 @@ def run_once(cmd, cwd, screen, log=None):
         raise RuntimeError("%s failed (exit %d) in %s:\n%s" % (" ".join(cmd[:3]), p.returncode, cwd, tail))
 
 
-def run_resumable(d, make_cmd, is_steady, tmax, tmin, chunk, log, name, budget=0.0, label="run"):
+def run_resumable(d, make_cmd, is_steady, tmax, tmin, chunk, log, name, budget=0.0, label="run",
+                  first_chunk_to=0.0):
     """Advance the run in directory d chunk by chunk until is_steady(Series) or tmax.
     make_cmd(checkpoint or None, tend, logfile) returns the LAMMPS command of one chunk (the deck resumes from
-    the checkpoint, or starts from its initial state when None). Returns "done" (finished, now or before) or
-    "budget" (the wall-time budget of this call is used up: run the study again to resume)."""
+    the checkpoint, or starts from its initial state when None); a chunk ends at t + chunk, or at
+    first_chunk_to if that is later. Returns "done" (finished, now or before) or "budget" (the study's
+    wall-time budget, counted from its start, is used up before the next chunk: run the study again to
+    resume)."""
     os.makedirs(d, exist_ok=True)
     done = os.path.join(d, "DONE")
     if os.path.exists(done):
         return "done"
     series = os.path.join(d, label + ".series.txt")
-    wall0 = time.time()
     while True:
         s = Series(series)
         ok, t = is_steady(s)
@@ -182,8 +190,11 @@ def run_resumable(d, make_cmd, is_steady, tmax, tmin, chunk, log, name, budget=0
                 f.write("steady %s t %.4f\n" % (ok, t))
             log("%s: %s at t = %.3f s" % (name, "steady" if ok else "tmax reached", t))
             return "done"
+        if budget_used(budget):
+            log("%s: wall-time budget reached, stopping (run again to resume)" % name)
+            return "budget"
         ck = latest_checkpoint(d, label)
-        tend = min(tmax, t + chunk)
+        tend = min(tmax, max(first_chunk_to, t + chunk))
         log("%s: running to t = %.3f s (from %s)" % (name, tend, "checkpoint" if ck else "the initial bed"))
         cmd = make_cmd(ck, tend, os.path.join(d, "log.%d" % int(time.time() * 1000)))
         t1 = time.time()
@@ -193,9 +204,6 @@ def run_resumable(d, make_cmd, is_steady, tmax, tmin, chunk, log, name, budget=0
             f.write("%.6g %.6g %.3f\n" % (t, t_new, time.time() - t1))
         if t_new <= t + 1e-12:
             raise RuntimeError("%s: the chunk to t = %g made no progress (see %s/screen.txt)" % (name, tend, d))
-        if budget > 0 and time.time() - wall0 > budget:
-            log("%s: wall-time budget reached, stopping (run again to resume)" % name)
-            return "budget"
 
 
 def write_csv(path, rows, keys=None):

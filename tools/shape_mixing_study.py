@@ -401,7 +401,8 @@ def main(spec):
     ap.add_argument("--ncheck", type=int, default=20000)
     ap.add_argument("--nprof", type=int, default=30000)
     ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--budget", type=float, default=0, help="stop after this many wall seconds (0: no limit)")
+    ap.add_argument("--budget", type=float, default=0, help="start no chunk after this many wall seconds of the study "
+                    "(0: no limit)")
     ap.add_argument("--lmp", default=None)
     ap.add_argument("--scan", action="store_true", help="sample-size scan of the poured beds (Fig. 5-1)")
     ap.add_argument("--analyse", action="store_true")

@@ -123,6 +123,8 @@ def pour(args, ar):
 
 
 def fluidize(args, ar, u0):
+    """Advance the run (ar, u0) from the poured bed until steady or tmax; None when the study's wall-time
+    budget is used up (run the study again to resume)."""
     d = os.path.join(args.out, run_label(ar, u0))
     os.makedirs(d, exist_ok=True)
     label = "run"
@@ -136,33 +138,23 @@ def fluidize(args, ar, u0):
             return d
         log("%s: not steady by the current criterion at t = %.2f s: continuing" % (run_label(ar, u0), t))
         os.remove(done)
+    if fs.budget_used(args.budget):  # (a pour cannot be resumed: not started past the budget)
+        log("%s: wall-time budget reached, stopping (resume by running again)" % run_label(ar, u0))
+        return None
     start = pour(args, ar)
-    wall0 = time.time()
-    while True:
-        rows = series_rows(series)
-        ok, t = steady(rows, args)
-        if ok or t >= args.tmax - 1e-9:
-            with open(done, "w") as f:
-                f.write("steady %s t %.4f\n" % (ok, t))
-            log("%s: %s at t = %.2f s" % (run_label(ar, u0), "steady" if ok else "tmax reached", t))
-            return d
-        ck = fs.latest_checkpoint(d, label)
-        tend = min(args.tmax, max(args.tmin, t + args.chunk))
-        log("%s: running to t = %.2f s (from %s)" % (run_label(ar, u0), tend, "checkpoint" if ck else "packed bed"))
-        cmd = fs.lmp_cmd(args.lmp, args.np) + [
+
+    def make_cmd(ck, tend, logfile):
+        return fs.lmp_cmd(args.lmp, args.np) + [
             "-in", os.path.join(here, "in.fluidize"), "-var", "start", ck or start, "-var", "U0", "%.6g" % u0,
             "-var", "tend", "%.6g" % tend, "-var", "potdir", os.path.join(repo, "potentials"), "-var", "outdir", d,
             "-var", "label", label, "-var", "dtdem", str(args.dt), "-var", "every", str(args.every),
             "-var", "mapping", args.mapping, "-var", "ndump", str(args.ndump), "-var", "ncheck", str(args.ncheck),
-            "-log", os.path.join(d, "log.%d" % int(time.time()))]
-        t1 = time.time()
-        with open(os.path.join(d, "screen.txt"), "a") as so:
-            subprocess.run(cmd, check=True, cwd=d, stdout=so, stderr=subprocess.STDOUT)
-        with open(os.path.join(d, "wall.txt"), "a") as f:
-            f.write("%.6g %.6g %.3f\n" % (t, tend, time.time() - t1))
-        if time.time() - wall0 > args.budget > 0:
-            log("%s: wall-time budget reached, stopping (resume by running again)" % run_label(ar, u0))
-            return None
+            "-log", logfile]
+
+    state = fs.run_resumable(d, make_cmd, lambda s: steady(series_rows(series), args), args.tmax, args.tmin,
+                             args.chunk, log, run_label(ar, u0), budget=args.budget, label=label,
+                             first_chunk_to=args.tmin)
+    return d if state == "done" else None
 
 
 def reduce_run(args, ar, u0):
@@ -500,7 +492,8 @@ def main():
     ap.add_argument("--ndump", type=int, default=50000)
     ap.add_argument("--ncheck", type=int, default=20000)
     ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--budget", type=float, default=0, help="stop after this many wall seconds (0: no limit)")
+    ap.add_argument("--budget", type=float, default=0, help="start no chunk or pour after this many wall seconds of the "
+                    "study (0: no limit)")
     ap.add_argument("--lmp", default=None)
     ap.add_argument("--recheck", action="store_true", help="continue finished runs that the current steadiness "
                     "criterion does not call steady")
