@@ -10,6 +10,9 @@
      - on an error->one() (LAMMPSAbortException) the screen, log and stdout of this rank are flushed
        before MPI_Abort, and the message is also written to stderr when stdout is not a terminal
        (redirected, piped, or a rank under mpirun), so that it is seen wherever the output went;
+     - an error->one() on a rank other than 0 (whose log is not log.lammps: only rank 0 writes it) is
+       also appended to rank 0's log file, the one of the command line (-log/-l, default log.lammps;
+       not with -partition, and not after the input's log command switched files);
      - any other exception (std::bad_alloc, fmt::format_error, ...) is reported as an ERROR line on
        the screen, in the log and on stderr instead of terminating without a word.
    It uses only the LAMMPS API that is stable across versions (the LAMMPS(argc, argv, comm)
@@ -35,6 +38,33 @@ using namespace LAMMPS_NS;
 namespace {
 
 LAMMPS *instance = nullptr;
+std::string command_line_log = "log.lammps";  // rank 0's log file; empty: none or unknown
+
+// the log file of the command line: -log/-l NAME (none: no log), or log.lammps; unknown with partitions
+void find_command_line_log(int argc, char **argv)
+{
+  for (int i = 1; i < argc; i++) {
+    const std::string a = argv[i];
+    if ((a == "-log" || a == "-l") && i + 1 < argc) command_line_log = argv[++i];
+    if (a == "-partition" || a == "-p") {
+      command_line_log.clear();
+      return;
+    }
+  }
+  if (command_line_log == "none") command_line_log.clear();
+}
+
+// an error on a rank other than 0: append its message to rank 0's log (O_APPEND: whole lines)
+void append_to_rank0_log(const std::string &message)
+{
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0 || command_line_log.empty()) return;
+  if (FILE *f = fopen(command_line_log.c_str(), "a")) {
+    fputs(message.c_str(), f);
+    fclose(f);
+  }
+}
 
 void flush_outputs()
 {
@@ -64,6 +94,7 @@ void line_buffer_log()
   }
   if (already_printed ? !isatty(fileno(stdout)) : true) fputs(message.c_str(), stderr);
   flush_outputs();
+  append_to_rank0_log(message);
   MPI_Abort(MPI_COMM_WORLD, 1);
   std::exit(1);
 }
@@ -74,6 +105,7 @@ int main(int argc, char **argv)
 {
   MPI_Init(&argc, &argv);
   setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
+  find_command_line_log(argc, argv);
 
   try {
     instance = new LAMMPS(argc, argv, MPI_COMM_WORLD);

@@ -7,7 +7,9 @@ captured stdout and log.lammps, and so do the thermo lines printed before it, fo
   - the package's per-particle errors found on one rank (a particle outside the fluid grid; with
     2 ranks the particle is owned by rank 1), which stop every rank collectively so that rank 0 prints
     the message on the screen and in the log;
-  - an error of a file rank 0 cannot write (the VTK output of fix fluidbed/cfd).
+  - an error of a file rank 0 cannot write (the VTK output of fix fluidbed/cfd);
+  - an error->one() of LAMMPS itself raised by rank 1 only (with 2 ranks): rank 0 never sees it, so
+    src/lmp_main appends the message to rank 0's log file.
 
 Each case runs twice: stdout to a file, and stdout to a pipe (subprocess.PIPE); stderr separately.
 """
@@ -36,6 +38,10 @@ CASES = [
     # LAMMPS' own error->one after 30 steps of thermo: the last thermo line is step 30
     ("lammps_error_one", BED + "fix n all nve/sphere\nrun 30\ninclude no_such_file.in\n",
      "Cannot open input script no_such_file.in", 30),
+    # LAMMPS' own error->one found by the rank of particle 2 only (x = 0.75, beyond a wall at x = 0.7;
+    # rank 1 with 2 ranks, whose messages src/lmp_main appends to rank 0's log file)
+    ("lammps_error_one_rank1", BED + "fix n all nve/sphere\nrun 20\nfix w all wall/lj93 xhi 0.7 1.0 1.0 0.5\n"
+     "run 10\n", "Particle on or inside fix wall surface", 20),
     # particle 2 (x = 0.75, rank 1 with 2 ranks) outside a grid that ends at x = 0.6
     ("particle_outside_grid", BED + "fix n all nve/sphere\nrun 20\n"
      "fix c all fluidbed/cfd 2 2 4 density 1000 viscosity 1e-3 bounds 0 0.6 0 1 0 1\n"
