@@ -170,20 +170,20 @@ def run_once(cmd, cwd, screen, log=None):
 
 
 def run_resumable(d, make_cmd, is_steady, tmax, tmin, chunk, log, name, budget=0.0, label="run",
-                  first_chunk_to=0.0):
+                  first_chunk_to=0.0, tcol="t"):
     """Advance the run in directory d chunk by chunk until is_steady(Series) or tmax.
     make_cmd(checkpoint or None, tend, logfile) returns the LAMMPS command of one chunk (the deck resumes from
     the checkpoint, or starts from its initial state when None); a chunk ends at t + chunk, or at
     first_chunk_to if that is later. Returns "done" (finished, now or before) or "budget" (the study's
     wall-time budget, counted from its start, is used up before the next chunk: run the study again to
-    resume)."""
+    resume). tcol: the series' time column."""
     os.makedirs(d, exist_ok=True)
     done = os.path.join(d, "DONE")
     if os.path.exists(done):
         return "done"
     series = os.path.join(d, label + ".series.txt")
     while True:
-        s = Series(series)
+        s = Series(series, tcol)
         ok, t = is_steady(s)
         if ok or t >= tmax - 1e-9:
             with open(done, "w") as f:
@@ -199,7 +199,7 @@ def run_resumable(d, make_cmd, is_steady, tmax, tmin, chunk, log, name, budget=0
         cmd = make_cmd(ck, tend, os.path.join(d, "log.%d" % int(time.time() * 1000)))
         t1 = time.time()
         run_once(cmd, d, "screen.txt")
-        t_new = Series(series).t_end
+        t_new = Series(series, tcol).t_end
         with open(os.path.join(d, "wall.txt"), "a") as f:
             f.write("%.6g %.6g %.3f\n" % (t, t_new, time.time() - t1))
         if t_new <= t + 1e-12:

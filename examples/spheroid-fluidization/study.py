@@ -153,7 +153,7 @@ def fluidize(args, ar, u0):
 
     state = fs.run_resumable(d, make_cmd, lambda s: steady(series_rows(series), args), args.tmax, args.tmin,
                              args.chunk, log, run_label(ar, u0), budget=args.budget, label=label,
-                             first_chunk_to=args.tmin)
+                             first_chunk_to=args.tmin, tcol="time")
     return d if state == "done" else None
 
 
@@ -369,19 +369,9 @@ def publish(args):
     output/ keeps the dumps and restart files (git-ignored)."""
     if args.ci or args.no_publish:
         return
-    dest = os.path.join(here, "results", os.path.basename(args.out))
-    os.makedirs(dest, exist_ok=True)
-    import shutil
-    for f in glob.glob(os.path.join(args.out, "*.csv")) + glob.glob(os.path.join(args.out, "*.png")) + \
-            glob.glob(os.path.join(args.out, "tables.md")) + \
-            glob.glob(os.path.join(args.out, "log.pour.*")):
-        shutil.copy2(f, dest)
-    for d in glob.glob(os.path.join(args.out, "AR*.U*")):
-        sub = os.path.join(dest, os.path.basename(d))
-        os.makedirs(sub, exist_ok=True)
-        for f in ("run.series.txt", "run.profile.txt", "run.orient.txt", "wall.txt", "DONE"):
-            if os.path.exists(os.path.join(d, f)):
-                shutil.copy2(os.path.join(d, f), sub)
+    fs.publish(args.out, os.path.join(here, "results", os.path.basename(args.out)), "AR*.U*",
+               ("run.series.txt", "run.profile.txt", "run.orient.txt", "wall.txt", "DONE"),
+               top_patterns=("*.csv", "*.png", "tables.md", "log.pour.*"))
 
 
 def write_markdown(args, rows, summary):
@@ -400,22 +390,18 @@ def write_markdown(args, rows, summary):
 
 
 def ci_log(args, rows):
-    """The CI run as one log in LAMMPS' log.<date>.<input>.g++.<np> convention: the RESULT lines, then the
-    LAMMPS logs of the pours and runs. A copy in reference/ is the regression guard of the test suite."""
+    """The CI run as one log (fluidbed_study.write_ci_log): the RESULT lines, then the LAMMPS logs of the
+    pours and runs. A copy in reference/ is the regression guard of the test suite."""
     name = "log.%s.spheroid-fluidization-ci.g++.%d" % (time.strftime("%d%b%y"), args.np)
-    with open(os.path.join(args.out, name), "w") as f:
-        f.write("# examples/spheroid-fluidization/study.py --ci --np %d (%s)\n" % (args.np, time.strftime("%Y-%m-%d")))
-        for r in rows:
-            f.write("RESULT AR %g U0 %g dpW %.5f eps %.5f theta %.3f dpW_sd %.5f h_bed %.5f\n" % (
-                r["AR"], r["U0"], r["dpW"], r["eps"], r["theta"], r["dpW_sd"], r["h_bed"]))
-        for ar in args.ars:
-            logs = [os.path.join(args.out, "log.pour.AR%s.N%d" % (ar_label(ar), args.npart))]
-            for u0 in args.u0s:
-                logs += sorted(glob.glob(os.path.join(args.out, run_label(ar, u0), "log.*")))
-            for lg in logs:
-                if os.path.exists(lg):
-                    f.write("\n# ---- %s\n" % os.path.relpath(lg, args.out))
-                    f.write(open(lg).read())
+    results = ["RESULT AR %g U0 %g dpW %.5f eps %.5f theta %.3f dpW_sd %.5f h_bed %.5f" % (
+        r["AR"], r["U0"], r["dpW"], r["eps"], r["theta"], r["dpW_sd"], r["h_bed"]) for r in rows]
+    logs = []
+    for ar in args.ars:
+        logs.append(os.path.join(args.out, "log.pour.AR%s.N%d" % (ar_label(ar), args.npart)))
+        for u0 in args.u0s:
+            logs += sorted(glob.glob(os.path.join(args.out, run_label(ar, u0), "log.*")))
+    fs.write_ci_log(os.path.join(args.out, name), "# examples/spheroid-fluidization/study.py --ci --np %d (%s)" % (
+        args.np, time.strftime("%Y-%m-%d")), results, logs, args.out)
 
 
 def fmtn(v):
