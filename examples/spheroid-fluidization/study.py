@@ -436,7 +436,7 @@ def plots(args, rows, summary):
     fig.suptitle("Spheroid fluidization, N = %d (examples/spheroid-fluidization)" % args.npart)
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, "fluidization.png"), dpi=110)
-    s = [x for x in summary if x["Umf"]]
+    s = sorted((x for x in summary if x["Umf"]), key=lambda x: x["AR"])
     if s:
         fig, ax = plt.subplots(figsize=(5, 4))
         ax.plot([x["AR"] for x in s], [x["Umf"] for x in s], "o-")
