@@ -151,7 +151,7 @@ def fluidize(args, ar, u0):
             "-var", "mapping", args.mapping, "-var", "ndump", str(args.ndump), "-var", "ncheck", str(args.ncheck),
             "-log", logfile]
 
-    state = fs.run_resumable(d, make_cmd, lambda s: steady(series_rows(series), args), args.tmax, args.tmin,
+    state = fs.run_resumable(d, make_cmd, lambda s: steady(s.rows, args), args.tmax, args.tmin,
                              args.chunk, log, run_label(ar, u0), budget=args.budget, label=label,
                              first_chunk_to=args.tmin, tcol="time")
     return d if state == "done" else None

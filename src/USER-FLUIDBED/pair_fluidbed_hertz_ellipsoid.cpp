@@ -51,7 +51,7 @@ static const char *const STYLE = "pair fluidbed/hertz/ellipsoid";
 PairFluidbedHertzEllipsoid::PairFluidbedHertzEllipsoid(LAMMPS *lmp) :
     Pair(lmp), profile(false), advance(true), simd(true), omega(nullptr), bounding(nullptr), prepared_index(nullptr), nmax_omega(0),
     x_reference(nullptr), q_reference(nullptr), motion(nullptr), reference_build(-1), reference_nall(-1),
-    skip_valid(false), fix_history(nullptr), avec(nullptr), sphere_style(false), track_images(false),
+    skip_valid(false), fix_history(nullptr), avec(nullptr), sphere_style(false), image_history(nullptr),
     history_stride(kHistorySize)
 {
   single_enable = 0;
@@ -253,21 +253,22 @@ void PairFluidbedHertzEllipsoid::init_style()
   const int model_history = sphere_style ? kSphereHistorySize : kHistorySize;
   if (fix_history == nullptr) {
     // spheres (atom_style sphere) need no warm-start normal: the tangential displacement only
-    track_images = short_period;
-    history_stride = model_history + (track_images ? 3 : 0);
+    history_stride = model_history + (short_period ? 3 : 0);
     auto cmd = fmt::format("NEIGH_HISTORY_FBHE{} all {} {}", instance_me,
-                           track_images ? "FLUIDBED_NEIGH_HISTORY" : "NEIGH_HISTORY", history_stride);
+                           short_period ? "FLUIDBED_NEIGH_HISTORY" : "NEIGH_HISTORY", history_stride);
     fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
         "NEIGH_HISTORY_FBHE_DUMMY" + std::to_string(instance_me), cmd, 1));
     fix_history->pair = this;
-    if (track_images && comm->me == 0)
+    image_history = dynamic_cast<FixFluidbedNeighHistory *>(fix_history);
+    if (image_history && comm->me == 0)
       utils::logmesg(lmp, "{}: a periodic box length is below twice the contact range ({}): the contact "
                      "history is kept per periodic image of a partner\n", STYLE, 2.0 * range);
   } else {
     int ifix = modify->find_fix("NEIGH_HISTORY_FBHE" + std::to_string(instance_me));
     if (ifix < 0) error->all(FLERR, "{}: could not find its fix neigh history", STYLE);
     fix_history = dynamic_cast<FixNeighHistory *>(modify->fix[ifix]);
-    if (short_period && !track_images)
+    image_history = dynamic_cast<FixFluidbedNeighHistory *>(fix_history);
+    if (short_period && !image_history)
       error->all(FLERR, "{}: the periodic box became shorter than twice the contact range ({}) after the first "
                  "run, which set up the contact history without periodic images; define the box (or the "
                  "shapes) before the first run", STYLE, 2.0 * range);
@@ -292,7 +293,7 @@ double PairFluidbedHertzEllipsoid::contact_range() const
 void PairFluidbedHertzEllipsoid::setup()
 {
   // a period below the contact range: a particle could touch its own periodic image (the history
-  // is kept per image of another particle, track_images, but not for a particle and itself)
+  // is kept per image of another particle, image_history, but not for a particle and itself)
   const double range = contact_range();
   for (int d = 0; d < 3; d++)
     if (domain->periodicity[d] && domain->prd[d] < range)
@@ -486,7 +487,7 @@ template <bool PROFILE, int W> void PairFluidbedHertzEllipsoid::compute_sphere_p
   int **firsttouch = fix_history->firstflag;
   double **firsthistory = fix_history->firstvalue;
   const int stride = history_stride;
-  const bool track = track_images;
+  const bool track = image_history != nullptr;
 
   double contacts = 0.0, model_time = 0.0;
   using Clock = std::chrono::steady_clock;
@@ -639,7 +640,7 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
   int **firsttouch = fix_history->firstflag;
   double **firsthistory = fix_history->firstvalue;
   const int stride = history_stride;
-  const bool track = track_images;
+  const bool track = image_history != nullptr;
 
   double contacts = 0.0;
   double weighted[NOUT] = {};
@@ -907,9 +908,8 @@ void PairFluidbedHertzEllipsoid::publish_outputs(double contacts)
   pvector[OUT_MULTISTARTS] = counted[OUT_MULTISTARTS];
   pvector[OUT_FALLBACKS] = counted[OUT_FALLBACKS];
   pvector[OUT_FAILURES] = counted[OUT_FAILURES];
-  auto *images = track_images ? dynamic_cast<FixFluidbedNeighHistory *>(fix_history) : nullptr;
-  pvector[OUT_IMAGES_REMATCHED] = images ? static_cast<double>(images->rematched()) : 0.0;
-  pvector[OUT_IMAGES_RESET] = images ? static_cast<double>(images->unmatched()) : 0.0;
+  pvector[OUT_IMAGES_REMATCHED] = image_history ? static_cast<double>(image_history->rematched()) : 0.0;
+  pvector[OUT_IMAGES_RESET] = image_history ? static_cast<double>(image_history->unmatched()) : 0.0;
 }
 
 /* ---------------------------------------------------------------------- */

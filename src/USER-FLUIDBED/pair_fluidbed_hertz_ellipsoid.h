@@ -87,11 +87,11 @@ class PairFluidbedHertzEllipsoid : public Pair {
   class FixNeighHistory *fix_history;
   class AtomVecEllipsoid *avec;
   bool sphere_style;  // atom_style sphere (radius, omega): every atom a sphere
-  // a periodic box shorter than twice the contact range: the history of each contact also holds
-  // its separation vector (3 values after the model's), so that FixFluidbedNeighHistory keeps the
-  // contacts with two periodic images of one partner apart
-  bool track_images;
-  int history_stride;  // values per neighbour: kHistorySize or kSphereHistorySize, + 3 if track_images
+  // a periodic box shorter than twice the contact range: the history fix is a FixFluidbedNeighHistory
+  // (else nullptr) and the history of each contact also holds its separation vector (3 values after
+  // the model's), which keeps the contacts with two periodic images of one partner apart
+  class FixFluidbedNeighHistory *image_history;
+  int history_stride;  // values per neighbour: kHistorySize or kSphereHistorySize, + 3 with image_history
   double contact_range() const;  // the largest sum of two types' bounding radii
 
   void allocate();
