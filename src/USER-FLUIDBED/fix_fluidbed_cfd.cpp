@@ -79,7 +79,10 @@ FixFluidbedCFD::FixFluidbedCFD(LAMMPS *lmp, int narg, char **arg) :
   std::array<double, 3> lo{{domain->boxlo[0], domain->boxlo[1], domain->boxlo[2]}};
   std::array<double, 3> hi{{domain->boxhi[0], domain->boxhi[1], domain->boxhi[2]}};
   bool have_rho = false, have_mu = false;
-  mapping.kind = fl::Mapping::Centre;
+  // default mapping: a Gaussian kernel as wide as the cells (see check_cell_size and the doc page for why not
+  // centre); sigma is set from the grid below
+  mapping.kind = fl::Mapping::Kernel;
+  sigma_auto = true;
 
   int iarg = 6;
   auto need = [&](int k) {
@@ -125,13 +128,17 @@ FixFluidbedCFD::FixFluidbedCFD(LAMMPS *lmp, int narg, char **arg) :
       } else if (m == "kernel") {
         need(2);
         mapping.kind = fl::Mapping::Kernel;
-        mapping.sigma = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-        if (!(mapping.sigma > 0.0))
-          error->all(FLERR, "Fix fluidbed/cfd: mapping kernel width {} must be > 0", arg[iarg + 2]);
+        sigma_auto = strcmp(arg[iarg + 2], "auto") == 0;
+        if (!sigma_auto) {
+          mapping.sigma = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+          if (!(mapping.sigma > 0.0))
+            error->all(FLERR, "Fix fluidbed/cfd: mapping kernel width {} must be > 0 (or auto)", arg[iarg + 2]);
+        }
         iarg += 3;
       } else {
-        error->all(FLERR, "Fix fluidbed/cfd: unknown mapping {} (centre, divided or kernel SIGMA)", m);
+        error->all(FLERR, "Fix fluidbed/cfd: unknown mapping {} (centre, divided, kernel auto or kernel SIGMA)", m);
       }
+      if (mapping.kind != fl::Mapping::Kernel) sigma_auto = false;
     } else if (kw == "porosity_floor") {
       need(1);
       params.eps_min = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -247,6 +254,7 @@ FixFluidbedCFD::FixFluidbedCFD(LAMMPS *lmp, int narg, char **arg) :
   } catch (std::exception &e) {
     error->all(FLERR, "Fix fluidbed/cfd: {}", e.what());
   }
+  if (sigma_auto) mapping.sigma = fl::auto_kernel_sigma(grid);
   if (mapping.kind == fl::Mapping::Kernel) {
     const double extent = std::max(hi[0] - lo[0], std::max(hi[1] - lo[1], hi[2] - lo[2]));
     if (mapping.sigma > extent)
@@ -368,12 +376,23 @@ void FixFluidbedCFD::check_box_fixed()
   }
 }
 
-// centre and divided mappings put whole particle volumes into few cells: with cells of a few particle
-// volumes the porosity (and its time derivative, the source of the pressure equation) jumps as particles
-// cross cell faces. Warn with the numbers; refuse cells smaller than a particle.
+// The kernel width in use is printed once per fix (with "auto": where it came from). The centre and divided
+// mappings move whole particle volumes (or 1/136 of one) between cells in one coupling step when a particle
+// crosses a cell face: the porosity time derivative, the source of the pressure equation, then spikes to
+// ~ (V_p / V_c) / (every dt), and the pressure and the pressure-gradient force with it. Measured in a fluidized
+// bed of 2 mm spheres (doc page, "Void-fraction mapping"): sd(dp/W) 46-290 for cells of 15-250 particle volumes,
+// against 0.06 with the kernel. Cells smaller than a particle are refused (the porosity floor); larger cells
+// get a warning with the numbers, because the noise does not go away with cell size.
 void FixFluidbedCFD::check_cell_size()
 {
-  if (mapping.kind == fl::Mapping::Kernel || !coupled) return;
+  if (mapping.kind == fl::Mapping::Kernel) {
+    if (!warned_cells && comm->me == 0)
+      utils::logmesg(lmp, "Fix fluidbed/cfd: mapping kernel, sigma = {:.6g} m{}\n", mapping.sigma,
+                     sigma_auto ? " (auto: the smallest cell edge of the directions with more than one cell)" : "");
+    warned_cells = 1;
+    return;
+  }
+  if (!coupled) return;
   double vmax = 0.0;
   for (int i = 0; i < atom->nlocal; i++)
     if (coupled->species_of(i) >= 0) vmax = std::max(vmax, shapes.volume(i));
@@ -385,12 +404,14 @@ void FixFluidbedCFD::check_cell_size()
   if (ratio < 1.0)
     error->all(FLERR, "Fix fluidbed/cfd: fluid cells of {:.3g} m^3 are smaller than the largest particle ({:.3g} m^3, "
                "ratio {:.3g}): mapping {} cannot represent the porosity (cells at the porosity floor); use "
-               "'mapping kernel SIGMA' or larger cells", grid.cell_volume(), all, ratio, name);
-  if (ratio < kMinCellParticleVolumes && !warned_cells && comm->me == 0) {
-    error->warning(FLERR, "Fix fluidbed/cfd: fluid cells of {:.3g} m^3 hold only {:.3g} volumes of the largest "
-                   "particle ({:.3g} m^3): with mapping {} the porosity jumps as particles cross cell faces, which "
-                   "gives large pressure noise; use 'mapping kernel SIGMA' (SIGMA about the cell size) or cells of at "
-                   "least {:g} particle volumes", grid.cell_volume(), ratio, all, name, kMinCellParticleVolumes);
+               "the default 'mapping kernel auto' or larger cells", grid.cell_volume(), all, ratio, name);
+  if (!warned_cells && comm->me == 0) {
+    error->warning(FLERR, "Fix fluidbed/cfd: mapping {}: a cell's porosity jumps by up to {:.3g} (largest particle "
+                   "{:.3g} m^3 / cell {:.3g} m^3, i.e. cells of {:.3g} particle volumes) in one coupling step when a "
+                   "particle crosses a cell face, which gives large pressure noise in a moving bed (measured 50-300x "
+                   "the bed weight for cells of 15-250 particle volumes); use the default 'mapping kernel auto' "
+                   "unless the particles stay in their cells (packed bed, single particle)", name, 1.0 / ratio, all,
+                   grid.cell_volume(), ratio);
     warned_cells = 1;
   }
 }

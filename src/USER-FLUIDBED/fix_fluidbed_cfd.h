@@ -120,11 +120,11 @@ class FixFluidbedCFD : public Fix {
   void write_vtk(bigint step);
 
   // reliability checks (fix_fluidbed_cfd.cpp, "checks")
-  static constexpr double kMinCellParticleVolumes = 4.0;  // warn below (centre/divided mapping)
   FluidbedRankError rank_error;  // a particle outside the grid or beyond the halo (collective)
   double box_lo0[3], box_hi0[3];  // the box when the fix was defined
   double solids_moment[3] = {0.0, 0.0, 0.0};  // coupled particles below the outlet: count, sum V, sum V (z - z_lo)
-  int warned_cells = 0;
+  int warned_cells = 0;  // the mapping line / centre-divided warning was printed
+  bool sigma_auto = false;  // mapping kernel auto: sigma from the grid (fl::auto_kernel_sigma)
   void check_memory(const std::array<int, 3> &n);
   void check_box_fixed();
   void check_cell_size();

@@ -6,6 +6,7 @@
 //    and adds the hydrostatic -rho g to d p / d z;
 //  - the deposited K_i, K_i v_i sum (times the cell volume) to sum K_i and sum K_i v_i;
 //  - a particle mapped beyond a block's halo is reported with the cell it reached.
+//  - the default kernel width (mapping kernel auto) is the smallest edge of the directions with more than one cell.
 #include "fluid/block.h"
 #include "fluid/particle_fields.h"
 
@@ -228,4 +229,17 @@ TEST(ParticleFields, ParticleBeyondTheHaloIsReported)
   EXPECT_FALSE(map_to_block(g, b, m, x, semi, kIdentity, w, bad));
   EXPECT_TRUE(w.empty());
   EXPECT_EQ(bad, g.index(7, 0, 0));
+}
+
+TEST(ParticleFields, AutoKernelWidthIsTheSmallestEdgeOfTheResolvedDirections)
+{
+  // edges 3 mm (x, 8 cells), 7.2 mm (y, one cell: the slot thickness), 3 mm (z, 50 cells)
+  EXPECT_DOUBLE_EQ(auto_kernel_sigma(Grid({8, 1, 50}, {0, 0, 0}, {0.024, 0.0072, 0.15}, {false, true, false})), 0.003);
+  // anisotropic cells (the thesis Ch. 4 grid): x 14.1 mm, z 13.9 mm -> z; y (38.1 mm, one cell) is ignored
+  EXPECT_DOUBLE_EQ(auto_kernel_sigma(Grid({9, 1, 216}, {0, 0, 0}, {0.127, 0.0381, 3.0}, {false, true, false})),
+                   3.0 / 216);
+  // a thin one-cell direction is ignored: y 1 mm with one cell, x 5 mm with 4 cells
+  EXPECT_DOUBLE_EQ(auto_kernel_sigma(Grid({4, 1, 2}, {0, 0, 0}, {0.02, 0.001, 0.2}, {false, false, false})), 0.005);
+  // every direction one cell: the smallest edge
+  EXPECT_DOUBLE_EQ(auto_kernel_sigma(Grid({1, 1, 1}, {0, 0, 0}, {0.3, 0.2, 0.4}, {false, false, false})), 0.2);
 }

@@ -122,14 +122,19 @@ COMBINATIONS = [
      "fix df (style deform) changes the simulation box"),
     ("cfd_change_box", SPHERES + CFD + DRAG + "change_box all x final 0 2\nrun 0\n", "the box in x changed"),
     ("cfd_respa", SPHERES + CFD + DRAG + "run_style respa 2 2\nrun 0\n", "does not support run_style respa"),
-    ("cfd_cells_smaller_than_particles", SPHERES.replace("diameter 0.01", "diameter 0.3") + CFD.replace("2 2 4", "8 8 8")
+    ("cfd_cells_smaller_than_particles", SPHERES.replace("diameter 0.01", "diameter 0.3")
+     + CFD.replace("2 2 4", "8 8 8").replace("viscosity 1e-3", "viscosity 1e-3 mapping centre")
      + DRAG + "run 0\n", "are smaller than the largest particle"),
     ("cfd_restart_other_bounds", SPHERES + CFD + DRAG + "run 0\nwrite_restart errors.restart\nclear\n"
      "read_restart errors.restart\nfix c all fluidbed/cfd 2 2 4 density 1000 viscosity 1e-3 bounds 0 1 0 1 0 0.8\n",
      "belongs to another grid or model: bounds z hi 1 (restart) vs 0.8 (this fix)"),
     ("cfd_restart_other_mapping", SPHERES + CFD + DRAG + "run 0\nwrite_restart errors.restart2\nclear\n"
-     "read_restart errors.restart2\nfix c all fluidbed/cfd 2 2 4 density 1000 viscosity 1e-3 mapping kernel 0.1\n",
-     "mapping (0 centre, 1 divided, 2 kernel) 0 (restart) vs 2 (this fix)"),
+     "read_restart errors.restart2\nfix c all fluidbed/cfd 2 2 4 density 1000 viscosity 1e-3 mapping centre\n",
+     "mapping (0 centre, 1 divided, 2 kernel) 2 (restart) vs 0 (this fix)"),
+    # the default kernel width (auto: the smallest cell edge, 0.25 here) is stored resolved
+    ("cfd_restart_other_kernel_width", SPHERES + CFD + DRAG + "run 0\nwrite_restart errors.restart2w\nclear\n"
+     "read_restart errors.restart2w\nfix c all fluidbed/cfd 2 2 4 density 1000 viscosity 1e-3 mapping kernel 0.1\n",
+     "mapping kernel width 0.25 (restart) vs 0.1 (this fix)"),
     ("cfd_restart_other_fluid", SPHERES + CFD + DRAG + "run 0\nwrite_restart errors.restart3\nclear\n"
      "read_restart errors.restart3\nfix c all fluidbed/cfd 2 2 4 density 1.2 viscosity 1e-3\n",
      "density 1000 (restart) vs 1.2 (this fix)"),

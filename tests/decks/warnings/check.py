@@ -5,7 +5,8 @@ numbers, at the start of EVERY run it concerns (not once per fix), and not for a
   - pair fluidbed/hertz/ellipsoid: timestep longer than the Rayleigh time (E = 1e300 or a huge dt),
     against T_R computed here from the particle (independent of the code's formula);
   - fix fluidbed/drag: timestep above the shortest relaxation time m/K in a later run;
-  - fix fluidbed/cfd: cells of a few particle volumes with the centre mapping (pressure noise).
+  - fix fluidbed/cfd: the centre mapping in a coupled bed, at any cell size (pressure noise), with the jump
+    V_p / V_c it gives; none for the default kernel mapping, whose width is printed.
 """
 import math
 import os
@@ -61,13 +62,30 @@ checks.true(len(tau) == 2, "m/K reported in both runs (the timestep changed) (go
 checks.true(len(warnings(run, "exceeds the shortest particle relaxation time")) == 1,
             "the second run (dt = 100 > m/K) warns, the first does not")
 
-# cells of ~1.5 particle volumes (10 mm spheres, 10 x 10 x 10 mm cells: 1e-6 / 5.24e-7) vs ~60 (2 2 4)
-run = run_lmp(args, BED.format(E=E, cells="10 10 10") + "timestep 1e-5\nrun 0\n", "in.cells")
-w = warnings(run, "particle volumes")
-checks.true(len(w) == 1 and "mapping centre" in w[0] and "kernel" in w[0],
-            "small cells with mapping centre: warning naming the cause and the kernel mapping (got %r)" % w)
-run = run_lmp(args, BED.format(E=E, cells="2 2 4") + "timestep 1e-5\nrun 0\n", "in.cells_ok")
-checks.true(len(warnings(run, "particle volumes")) == 0, "large cells: no cell-size warning")
+# centre mapping: warned at any cell size with the porosity jump V_p / V_c (10 mm spheres, 5.24e-7 m^3):
+# 10 x 10 x 10 cells of 1e-6 m^3 (jump 0.524) and 2 2 4 cells of 6.25e-5 m^3 (jump 0.00838)
+v_p = math.pi / 6 * 0.01 ** 3
+for cells, v_c in (("10 10 10", 1e-6), ("2 2 4", 0.05 * 0.05 * 0.025)):
+    run = run_lmp(args, BED.format(E=E, cells=cells + " mapping centre") + "timestep 1e-5\nrun 0\nrun 0\n",
+                  "in.centre_" + cells.replace(" ", "x"))
+    w = warnings(run, "mapping centre")
+    m = re.search(r"jumps by up to ([0-9.e+-]+)", w[0]) if w else None
+    checks.true(len(w) == 1 and "kernel auto" in w[0] and "crosses a cell face" in w[0],
+                "cells %s with mapping centre: one warning naming the cause and the kernel mapping (got %r)"
+                % (cells, w))
+    checks.true(m is not None and abs(float(m.group(1)) / (v_p / v_c) - 1) < 2e-3,
+                "cells %s: the warning gives the jump V_p/V_c = %.4g (got %r)" % (cells, v_p / v_c,
+                                                                                   m.group(1) if m else None))
+# the default (kernel auto): no mapping warning, and the width it uses is printed (the smallest cell edge of
+# the directions with more than one cell: 2 2 4 cells of a 0.1 m box -> 0.025 m; 1 1 4 -> 0.025 m too;
+# 4 2 1 -> 0.025 m (x), z has one cell)
+for cells, sigma in (("2 2 4", 0.025), ("1 1 4", 0.025), ("4 2 1", 0.025), ("1 1 1", 0.1), ("10 10 10", 0.01)):
+    run = run_lmp(args, BED.format(E=E, cells=cells) + "timestep 1e-5\nrun 0\n", "in.default_" + cells.replace(" ", "x"))
+    checks.true(len(warnings(run, "mapping")) == 0, "cells %s, default mapping: no mapping warning" % cells)
+    m = re.search(r"mapping kernel, sigma = ([0-9.e+-]+) m \(auto", run.output)
+    checks.true(m is not None and abs(float(m.group(1)) / sigma - 1) < 1e-5,
+                "cells %s, default mapping: sigma = %g printed (got %r)" % (cells, sigma, m.group(1) if m else None))
 run = run_lmp(args, BED.format(E=E, cells="10 10 10 mapping kernel 0.01") + "timestep 1e-5\nrun 0\n", "in.kernel")
-checks.true(len(warnings(run, "particle volumes")) == 0, "small cells with the kernel mapping: no warning")
+checks.true(len(warnings(run, "mapping")) == 0, "small cells with an explicit kernel: no warning")
+checks.true(re.search(r"mapping kernel, sigma = 0.01 m\n", run.output) is not None, "explicit sigma printed as given")
 sys.exit(checks.report())

@@ -70,6 +70,16 @@ void gaussian_1d(const Grid &g, int d, double x, double sigma, double cutoff, st
 
 }  // namespace
 
+double auto_kernel_sigma(const Grid &g)
+{
+  double h_multi = 0.0, h_any = g.h[0];
+  for (int d = 0; d < 3; d++) {
+    h_any = std::min(h_any, g.h[d]);
+    if (g.n[d] > 1) h_multi = h_multi > 0.0 ? std::min(h_multi, g.h[d]) : g.h[d];
+  }
+  return h_multi > 0.0 ? h_multi : h_any;
+}
+
 const std::vector<std::array<double, 3>> &satellite_points(int per_axis)
 {
   static std::mutex m;

@@ -45,6 +45,14 @@ struct MappingParams {
 void map_particle(const Grid &g, const MappingParams &p, const double x[3], const double semi[3], const double rot[9],
                   std::vector<CellWeight> &out);
 
+// The kernel width of 'mapping kernel auto' (the default mapping of fix fluidbed/cfd): the smallest cell edge
+// among the directions with more than one cell (the smallest edge if every direction has one cell). Our choice,
+// measured, not from the thesis: a Gaussian of sigma = h changes a cell's share of a particle smoothly over a
+// cell width, so the porosity time derivative (the source of the pressure equation) has no jumps when particles
+// cross cell faces (measured in a fluidized bed on 1.5 d cells: sd(dp/W) 0.06 at sigma = h, 0.12 at 0.5 h, 46
+// with 'divided' and 140 with 'centre'; doc/fix_fluidbed_cfd.rst, "Void-fraction mapping").
+double auto_kernel_sigma(const Grid &g);
+
 // The satellite lattice used by 'divided' (unit-sphere points, equal weights), exposed for tests.
 const std::vector<std::array<double, 3>> &satellite_points(int per_axis);
 
