@@ -223,6 +223,26 @@ FLUIDBED_ALWAYS_INLINE bool tangential_force(const Vec3 &n, const Vec3 &u_t, dou
   return false;
 }
 
+// The normal force of a touching contact (thesis Table 4-1): F_cn = 4/3 E* sqrt(R* delta) delta and
+// eta_n = c_n sqrt(P m E* sqrt(R* delta)), with sqrt(R* delta) shared; the normal force on i is
+// -(F_cn + eta_n u_n) n (u_n > 0: approaching). Shared by evaluate_contact and evaluate_sphere_pair.
+struct NormalForce {
+  double sqrt_rd;    // sqrt(R* delta)
+  double f_elastic;  // F_cn
+  double eta_n;      // eta_n
+  double f_normal;   // F_cn + eta_n u_n
+};
+FLUIDBED_ALWAYS_INLINE NormalForce normal_force(double rstar, double delta, double u_normal, double meff,
+                                                const ModelConstants &mc, const ModelOptions &options) {
+  NormalForce nf;
+  nf.sqrt_rd = std::sqrt(rstar * delta);
+  nf.f_elastic = mc.hertz_factor * nf.sqrt_rd * delta;
+  nf.eta_n = mc.coeff.normal_damping *
+             std::sqrt(options.normal_damping_prefactor * meff * mc.estar * nf.sqrt_rd);
+  nf.f_normal = nf.f_elastic + nf.eta_n * u_normal;
+  return nf;
+}
+
 // M_r = -mu_r F_cn w/|w| (w the relative angular velocity), zero for mu_r = 0 or w = 0.
 FLUIDBED_ALWAYS_INLINE Vec3 rolling_torque(const InteractionCoefficients &c, double f_elastic,
                                            const Vec3 &w_rel) {
@@ -263,26 +283,21 @@ FLUIDBED_ALWAYS_INLINE ContactForces evaluate_contact(const ContactGeometry &g, 
   const double u_normal = dot(u, n);  // > 0: approaching
   const Vec3 u_t = sub(u, scale(u_normal, n));
 
-  // normal force (magnitude along -n on i): F_cn = 4/3 E* sqrt(R* delta) delta,
-  // eta_n = c_n sqrt(P m E* sqrt(R* delta)); sqrt(R* delta) is shared
-  const double sqrt_rd = std::sqrt(rstar * delta);
-  const double f_elastic = mc.hertz_factor * sqrt_rd * delta;
-  const double eta_n =
-      c.normal_damping * std::sqrt(options.normal_damping_prefactor * k.meff * mc.estar * sqrt_rd);
-  const double f_normal = f_elastic + eta_n * u_normal;
-  out.normal_elastic = f_elastic;
+  // normal force (magnitude along -n on i)
+  const NormalForce nf = normal_force(rstar, delta, u_normal, k.meff, mc, options);
+  out.normal_elastic = nf.f_elastic;
 
   // tangential force
   Vec3 f_t;
-  out.sliding = tangential_force(n, u_t, f_elastic, f_normal, eta_n, sqrt_rd, delta, k.meff, mc,
-                                 options, dt, h, update_history, f_t);
+  out.sliding = tangential_force(n, u_t, nf.f_elastic, nf.f_normal, nf.eta_n, nf.sqrt_rd, delta, k.meff,
+                                 mc, options, dt, h, update_history, f_t);
 
-  out.force_i = add(scale(-f_normal, n), f_t);
+  out.force_i = add(scale(-nf.f_normal, n), f_t);
 
   // torques: R_c x f (tangential and off-centre normal force) and rolling friction
   // M_r = -mu_r F_cn w/|w|
   const Vec3 w_rel = k.wall ? k.omega_i : sub(k.omega_i, k.omega_j);
-  const Vec3 m_roll = rolling_torque(c, f_elastic, w_rel);
+  const Vec3 m_roll = rolling_torque(c, nf.f_elastic, w_rel);
   out.torque_i = add(cross(lever_i_torque, out.force_i), m_roll);
   if (!k.wall) out.torque_j = sub(cross(lever_j_contact, scale(-1.0, out.force_i)), m_roll);
   return out;

@@ -54,22 +54,17 @@ FLUIDBED_ALWAYS_INLINE bool evaluate_sphere_pair(const Vec3 &d, double rsq, doub
   const double u_normal = dot(u, n);  // > 0: approaching
   const Vec3 u_t = sub(u, scale(u_normal, n));
 
-  // normal force, as evaluate_contact
-  const double sqrt_rd = std::sqrt(rstar * delta);
-  const double f_elastic = mc.hertz_factor * sqrt_rd * delta;
-  const double eta_n = mc.coeff.normal_damping *
-                       std::sqrt(options.normal_damping_prefactor * meff * mc.estar * sqrt_rd);
-  const double f_normal = f_elastic + eta_n * u_normal;
-  out.normal_elastic = f_elastic;
+  const NormalForce nf = normal_force(rstar, delta, u_normal, meff, mc, options);
+  out.normal_elastic = nf.f_elastic;
 
   Vec3 f_t;
-  out.sliding = tangential_force(n, u_t, f_elastic, f_normal, eta_n, sqrt_rd, delta, meff, mc,
+  out.sliding = tangential_force(n, u_t, nf.f_elastic, nf.f_normal, nf.eta_n, nf.sqrt_rd, delta, meff, mc,
                                  options, dt, h, update_history, f_t);
-  for (int k = 0; k < 3; ++k) out.force_i[k] = f_t[k] - f_normal * n[k];
+  for (int k = 0; k < 3; ++k) out.force_i[k] = f_t[k] - nf.f_normal * n[k];
 
   const Vec3 nxf = cross(n, f_t);
   const Vec3 w_rel{w_i[0] - w_j[0], w_i[1] - w_j[1], w_i[2] - w_j[2]};
-  const Vec3 m_roll = rolling_torque(mc.coeff, f_elastic, w_rel);
+  const Vec3 m_roll = rolling_torque(mc.coeff, nf.f_elastic, w_rel);
   for (int k = 0; k < 3; ++k) {
     out.torque_i[k] = a_i * nxf[k] + m_roll[k];
     out.torque_j[k] = a_j * nxf[k] - m_roll[k];
