@@ -32,6 +32,7 @@
 
 #include "contact/ellipsoid_contact_batch.h"
 #include "contact/model_options.h"
+#include "contact/model_record.h"
 #include "contact/time_step.h"
 #include "contact/sphere_pair.h"
 #include "contact/sphere_pair_avx2.h"
@@ -40,6 +41,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <string>
 
 using namespace LAMMPS_NS;
 namespace ct = fluidbed::contact;
@@ -49,7 +51,7 @@ static const char *const STYLE = "pair fluidbed/hertz/ellipsoid";
 /* ---------------------------------------------------------------------- */
 
 PairFluidbedHertzEllipsoid::PairFluidbedHertzEllipsoid(LAMMPS *lmp) :
-    Pair(lmp), profile(false), advance(true), simd(true), omega(nullptr), bounding(nullptr), prepared_index(nullptr), nmax_omega(0),
+    Pair(lmp), profile(false), advance(true), simd(true), legacy_restart(false), omega(nullptr), bounding(nullptr), prepared_index(nullptr), nmax_omega(0),
     x_reference(nullptr), q_reference(nullptr), motion(nullptr), reference_build(-1), reference_nall(-1),
     skip_valid(false), fix_history(nullptr), avec(nullptr), sphere_style(false), image_history(nullptr),
     history_stride(kHistorySize)
@@ -912,31 +914,91 @@ void PairFluidbedHertzEllipsoid::publish_outputs(double contacts)
   pvector[OUT_IMAGES_RESET] = image_history ? static_cast<double>(image_history->unmatched()) : 0.0;
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   restart: named text records (core/contact/model_record.h), after a marker that files of the old
+   binary layout cannot start with
+
+     double kRecordMarker (-1), int kRecordVersion (1), record: settings   (write_restart_settings)
+     per type pair i <= j: int setflag, and if set, record: coefficients  (write_restart)
+
+   a record is an int length and that many characters ("damping_prefactor=8 tangential=langston
+   lever=contact advance=yes", "E=5000000 nu=0.3 mu_s=0.3 c_n=0.2 c_t=0.2 mu_r=0"). The old layout
+   (checkpoints of earlier builds), still read: double damping prefactor (6 or 8), int tangential
+   (1 mindlin), int lever (1 lammps), per type pair int setflag and six doubles E nu mu_s c_n c_t mu_r.
+------------------------------------------------------------------------- */
+
+void PairFluidbedHertzEllipsoid::write_record(FILE *fp, const std::string &text)
+{
+  const int n = static_cast<int>(text.size());
+  fwrite(&n, sizeof(int), 1, fp);
+  fwrite(text.data(), sizeof(char), n, fp);
+}
+
+std::string PairFluidbedHertzEllipsoid::read_record(FILE *fp, const char *what)
+{
+  int n = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  if (n < 0 || n > (1 << 20))
+    error->all(FLERR, "{}: restart file has a damaged {} record (length {})", STYLE, what, n);
+  std::string text(n, ' ');
+  if (comm->me == 0 && n > 0) utils::sfread(FLERR, &text[0], sizeof(char), n, fp, nullptr, error);
+  if (n > 0) MPI_Bcast(&text[0], n, MPI_CHAR, 0, world);
+  return text;
+}
 
 void PairFluidbedHertzEllipsoid::write_restart_settings(FILE *fp)
 {
-  int tangential = options.tangential == ct::TangentialModel::Mindlin ? 1 : 0;
-  int lever = options.lever == ct::LeverConvention::LammpsGranular ? 1 : 0;
-  fwrite(&options.normal_damping_prefactor, sizeof(double), 1, fp);
-  fwrite(&tangential, sizeof(int), 1, fp);
-  fwrite(&lever, sizeof(int), 1, fp);
+  const double marker = ct::kRecordMarker;
+  const int version = ct::kRecordVersion;
+  fwrite(&marker, sizeof(double), 1, fp);
+  fwrite(&version, sizeof(int), 1, fp);
+  ct::ContactSettings s;
+  s.options = options;
+  s.advance = advance;
+  write_record(fp, ct::encode_settings(s));
 }
 
 void PairFluidbedHertzEllipsoid::read_restart_settings(FILE *fp)
 {
-  int tangential = 0, lever = 0;
-  if (comm->me == 0) {
-    utils::sfread(FLERR, &options.normal_damping_prefactor, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &tangential, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &lever, sizeof(int), 1, fp, nullptr, error);
+  double first = 0.0;
+  if (comm->me == 0) utils::sfread(FLERR, &first, sizeof(double), 1, fp, nullptr, error);
+  MPI_Bcast(&first, 1, MPI_DOUBLE, 0, world);
+  legacy_restart = !(first < 0.0);
+  if (!legacy_restart) {
+    int version = 0;
+    if (comm->me == 0) utils::sfread(FLERR, &version, sizeof(int), 1, fp, nullptr, error);
+    MPI_Bcast(&version, 1, MPI_INT, 0, world);
+    if (first != ct::kRecordMarker || version != ct::kRecordVersion)
+      error->all(FLERR, "{}: restart file has record marker {} version {}; this build reads marker {} version {} "
+                 "(and the layout of older builds)", STYLE, first, version, ct::kRecordMarker, ct::kRecordVersion);
+    const std::string text = read_record(fp, "settings");
+    ct::ContactSettings s;
+    std::string message;
+    if (!ct::decode_settings(text, s, message))
+      error->all(FLERR, "{}: restart file has invalid settings '{}': {}", STYLE, text, message);
+    options = s.options;
+    advance = s.advance;
+  } else {
+    // the old layout: the damping prefactor was this first double
+    int tangential = 0, lever = 0;
+    if (comm->me == 0) {
+      utils::sfread(FLERR, &tangential, sizeof(int), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &lever, sizeof(int), 1, fp, nullptr, error);
+    }
+    MPI_Bcast(&tangential, 1, MPI_INT, 0, world);
+    MPI_Bcast(&lever, 1, MPI_INT, 0, world);
+    if ((first != 6.0 && first != 8.0) || (tangential != 0 && tangential != 1) || (lever != 0 && lever != 1))
+      error->all(FLERR, "{}: restart file has neither this build's record marker nor valid settings of the old "
+                 "layout (damping prefactor {}, tangential {}, lever {})", STYLE, first, tangential, lever);
+    options.normal_damping_prefactor = first;
+    options.tangential = tangential ? ct::TangentialModel::Mindlin : ct::TangentialModel::Langston;
+    options.lever = lever ? ct::LeverConvention::LammpsGranular : ct::LeverConvention::ContactPoint;
   }
-  MPI_Bcast(&options.normal_damping_prefactor, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&tangential, 1, MPI_INT, 0, world);
-  MPI_Bcast(&lever, 1, MPI_INT, 0, world);
-  options.tangential = tangential ? ct::TangentialModel::Mindlin : ct::TangentialModel::Langston;
-  options.lever = lever ? ct::LeverConvention::LammpsGranular : ct::LeverConvention::ContactPoint;
   model = ct::HertzMindlinModel(options);
+  if (comm->me == 0)
+    utils::logmesg(lmp, "{}: restart settings {} advance {}{}\n", STYLE, ct::describe(options),
+                   advance ? "yes" : "no", legacy_restart ? " (old restart layout)" : "");
 }
 
 void PairFluidbedHertzEllipsoid::write_restart(FILE *fp)
@@ -945,7 +1007,7 @@ void PairFluidbedHertzEllipsoid::write_restart(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      if (setflag[i][j]) fwrite(&coeff_of(i, j), sizeof(ct::InteractionCoefficients), 1, fp);
+      if (setflag[i][j]) write_record(fp, ct::encode_coefficients(coeff_of(i, j)));
     }
 }
 
@@ -958,13 +1020,23 @@ void PairFluidbedHertzEllipsoid::read_restart(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-      if (setflag[i][j]) {
-        ct::InteractionCoefficients c;
-        if (me == 0) utils::sfread(FLERR, &c, sizeof(c), 1, fp, nullptr, error);
-        MPI_Bcast(&c, sizeof(c), MPI_BYTE, 0, world);
-        coeff_of(i, j) = c;
-        coeff_of(j, i) = c;
+      if (!setflag[i][j]) continue;
+      ct::InteractionCoefficients c;
+      if (legacy_restart) {
+        // six doubles in the order of kCoefficientNames (the struct's fields when it was written)
+        double value[ct::kNumCoefficients];
+        if (me == 0) utils::sfread(FLERR, value, sizeof(double), ct::kNumCoefficients, fp, nullptr, error);
+        MPI_Bcast(value, ct::kNumCoefficients, MPI_DOUBLE, 0, world);
+        for (int k = 0; k < ct::kNumCoefficients; k++) *ct::coefficient_by_name(c, ct::kCoefficientNames[k]) = value[k];
+      } else {
+        const std::string text = read_record(fp, "coefficients");
+        std::string message;
+        if (!ct::decode_coefficients(text, c, message))
+          error->all(FLERR, "{}: restart file has invalid coefficients of types {} {} '{}': {}", STYLE, i, j, text,
+                     message);
       }
+      coeff_of(i, j) = c;
+      coeff_of(j, i) = c;
     }
 }
 

@@ -18,6 +18,7 @@ PairStyle(fluidbed/hertz/ellipsoid,PairFluidbedHertzEllipsoid);
 #include "contact/ellipsoid_contact.h"
 #include "contact/hertz_mindlin.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -70,6 +71,7 @@ class PairFluidbedHertzEllipsoid : public Pair {
   bool profile;          // time detection and force model (pair_style keyword profile)
   bool advance;          // skip pairs apart by their margins (pair_style keyword advance)
   bool simd;             // four-lane warm-started detection when the CPU has AVX2 (keyword simd)
+  bool legacy_restart;   // read_restart_settings found the old binary layout (no record marker)
   double **omega;        // angular velocity of owned + ghost atoms, from angmom
   double *bounding;      // largest semi-axis of owned + ghost atoms (bounding-sphere test)
   int *prepared_index;   // owned + ghost: index into prepared, -1 for a sphere (closed forms)
@@ -103,6 +105,9 @@ class PairFluidbedHertzEllipsoid : public Pair {
                      const fluidbed::contact::Vec3 &torque_i, const fluidbed::contact::Vec3 &torque_j,
                      double delx, double dely, double delz);
   void publish_outputs(double contacts);
+  // restart records: int length + text (core/contact/model_record.h); read_record broadcasts
+  void write_record(FILE *fp, const std::string &text);
+  std::string read_record(FILE *fp, const char *what);
 };
 
 }    // namespace LAMMPS_NS
