@@ -99,6 +99,7 @@ class PairFluidbedHertzEllipsoid : public Pair {
   void allocate();
   fluidbed::contact::InteractionCoefficients &coeff_of(int i, int j);
   void update_per_atom_kinematics();
+  // the force computation: pair_fluidbed_hertz_ellipsoid_compute.cpp
   template <bool PROFILE> void compute_pairs();
   template <bool PROFILE, int W> void compute_sphere_pairs();
   void apply_contact(double **f, double **torque, int i, int j, const fluidbed::contact::Vec3 &force_i,
