@@ -21,8 +21,8 @@ Checks:
   forces and torques of steps 300-302 that the old build gave (forces.old); on 2025 it also reads
   the 2021 file (its settings; LAMMPS' compatibility mode for 2021 files changes the state, with the
   old build as well, so the forces are not compared there). The old layout has no advance setting: the default (yes), as the old build used.
-* The same system run by this build from the deck continues to the old build's forces (the old
-  checkpoint resumes the run the new build makes).
+* The same system run serially by this build from the deck continues to the old build's forces
+  (the old checkpoint resumes the run the new build makes).
 * New layout: the restart holds the settings and the six coefficient records as named text; read
   back it gives the forces of the uninterrupted run (steps 300-302), with every setting restored
   (log: advance no), on 1 or --np ranks.
@@ -32,12 +32,14 @@ Checks:
   name, record version).
 """
 import os
+import re
 import shutil
 import struct
+import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
-from fluidbed_testlib import Checks, deck_args, lammps_year, read_dump, run_lmp  # noqa: E402
+from fluidbed_testlib import Checks, deck_args, lammps_year, lmp_env, read_dump, run_lmp  # noqa: E402
 
 args = deck_args(__doc__)
 checks = Checks("contact_restart_format.np%d" % args.np)
@@ -47,9 +49,9 @@ NRUN = 300
 SETTINGS = b"damping_prefactor=6 tangential=mindlin lever=lammps advance=no"
 
 
-def run(label, mode, restart, expect_ok=True):
+def run(label, mode, restart, expect_ok=True, np=None):
     return run_lmp(args, deck, "in." + label, variables={"mode": mode, "nrun": NRUN, "restart": restart,
-                                                         "label": label}, expect_ok=expect_ok)
+                                                         "label": label}, expect_ok=expect_ok, np=np)
 
 
 def snapshots(path):
@@ -78,7 +80,13 @@ def worst_difference(a, b, what):
 # tolerance of runs that must agree: the same arithmetic up to the order of the sums over ranks
 TOL = 1e-12 if args.np == 1 else 1e-10
 old_forces = snapshots(os.path.join(here, "forces.old"))
+# lammps_year reads the year at the end of the version line, which a "- Update N" suffix (29 Sep 2021
+# - Update 2) hides: then the year of the release date
 year = lammps_year(args.lmp)
+if year == 0:
+    out = subprocess.run([args.lmp, "-h"], stdout=subprocess.PIPE, universal_newlines=True, env=lmp_env()).stdout
+    m = re.search(r"Simulator - \d+ \w+ (\d{4})", out)
+    year = int(m.group(1)) if m else 0
 # (fixture, compare forces): a 2025 build also reads the 2021 file (LAMMPS' compatibility mode), but
 # LAMMPS' own cross-version reading changes the state (the old 2025 build gives the same other forces
 # from it as this one): there, the pair's records are checked, not the forces
@@ -111,7 +119,12 @@ checks.true(SETTINGS in data, "the new restart holds the settings as named text"
 checks.true(data.count(b"E=") == 6 and data.count(b" mu_r=") == 6, "the new restart holds six coefficient records")
 checks.true(b"E=4100000 nu=0.27 mu_s=0.45 c_n=0.15 c_t=0.35 mu_r=0" in data, "the 1 2 coefficients as given")
 uninterrupted = snapshots("dump.write")
-w = worst_difference(old_forces, uninterrupted, "this build's run vs the old build's checkpoint")
+# the old checkpoint was written by a serial run; 300 steps on other rank counts (other orders of
+# the force sums) drift apart from it at round-off level and grow: compared with a serial run
+if args.np > 1:
+    run("write_serial", "write", "restart.serial", np=1)
+w = worst_difference(old_forces, snapshots("dump.write" if args.np == 1 else "dump.write_serial"),
+                     "this build's serial run vs the old build's checkpoint")
 checks.true(w <= 1e-9, "the old checkpoint resumes the run of this build (%.3g, want <= 1e-9)" % w)
 
 r = run("read", "read", "restart.new")

@@ -42,6 +42,16 @@ bool split_words(const std::string &text, std::vector<Word> &words, std::string 
   return true;
 }
 
+// The first of the n keys that no word has, or nullptr.
+const char *first_missing(const std::vector<Word> &words, const char *const *keys, int n) {
+  for (int k = 0; k < n; k++) {
+    bool found = false;
+    for (const Word &w : words) found |= w.key == keys[k];
+    if (!found) return keys[k];
+  }
+  return nullptr;
+}
+
 std::string number(double value) {
   char buf[64];
   const std::to_chars_result r = std::to_chars(buf, buf + sizeof(buf), value);
@@ -70,13 +80,9 @@ bool decode_settings(const std::string &text, ContactSettings &settings, std::st
   if (!split_words(text, words, message)) return false;
   ContactSettings s;
   static const char *const kKeys[] = {"damping_prefactor", "tangential", "lever", "advance"};
-  for (const char *key : kKeys) {
-    bool found = false;
-    for (const Word &w : words) found |= w.key == key;
-    if (!found) {
-      message = std::string("missing setting '") + key + "'";
-      return false;
-    }
+  if (const char *key = first_missing(words, kKeys, 4)) {
+    message = std::string("missing setting '") + key + "'";
+    return false;
   }
   for (const Word &w : words) {
     if (w.key == "advance") {
@@ -124,13 +130,9 @@ bool decode_coefficients(const std::string &text, InteractionCoefficients &coeff
       return false;
     }
   }
-  for (const char *name : kCoefficientNames) {
-    bool found = false;
-    for (const Word &w : words) found |= w.key == name;
-    if (!found) {
-      message = std::string("missing coefficient '") + name + "'";
-      return false;
-    }
+  if (const char *name = first_missing(words, kCoefficientNames, kNumCoefficients)) {
+    message = std::string("missing coefficient '") + name + "'";
+    return false;
   }
   if (const char *bad = invalid_coefficient(c)) {
     message = std::string("invalid value of coefficient '") + bad + "' (E > 0, 0 <= nu < 0.5, others >= 0)";
