@@ -88,7 +88,7 @@ add_subdirectory(force-styles)
 # ---- the other two ways to get the package (tests/routes): as a plugin (LAMMPS 2025 build, which has
 #      PLUGIN; builds a LAMMPS without the package next to this build tree, <build>-plugin-host, whose
 #      objects come from ccache, and the plugin), and copied into a LAMMPS tree (a full LAMMPS compile:
-#      opt-in with -DFLUIDBED_TEST_LAMMPS_TREE=ON). Both compare in.coupled with the built-in lmp.
+#      with -DFLUIDBED_TEST_LAMMPS_TREE=ON, which CI sets). Both compare in.coupled with the built-in lmp.
 option(FLUIDBED_TEST_LAMMPS_TREE "Test the copy-into-a-LAMMPS-tree route (compiles LAMMPS once more)" OFF)
 set(_routes_env "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/lib;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 if(FLUIDBED_LAMMPS_YEAR EQUAL 2025)

@@ -237,5 +237,8 @@ def lammps_year(lmp):
     """Release year of an lmp executable (from the first line of `lmp -h`, e.g. "... - 4 Feb 2025"):
     for checks whose LAMMPS reference changed between the supported versions."""
     out = subprocess.run([lmp, "-h"], stdout=subprocess.PIPE, universal_newlines=True, env=lmp_env()).stdout
-    m = re.search(r"Simulator - .*?(\d{4})\s*$", out, re.M)
-    return int(m.group(1)) if m else 0
+    # the release date, before an optional " - Update N" ("29 Sep 2021 - Update 2")
+    m = re.search(r"Simulator - \d{1,2} \w+ (\d{4})\b", out)
+    if not m:
+        raise RuntimeError("cannot read the LAMMPS release year from '%s -h'" % lmp)
+    return int(m.group(1))

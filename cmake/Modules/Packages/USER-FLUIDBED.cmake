@@ -11,7 +11,19 @@ endif()
 if(CMAKE_CXX_STANDARD LESS 17)
   message(FATAL_ERROR "USER-FLUIDBED needs C++17 (CMAKE_CXX_STANDARD is ${CMAKE_CXX_STANDARD})")
 endif()
+if(CMAKE_VERSION VERSION_LESS 3.24)
+  message(FATAL_ERROR "USER-FLUIDBED needs CMake >= 3.24 (whole-archive link of the drag-law registry)")
+endif()
+# The drag laws (core/drag) register themselves with one static object each in their own file and are
+# referenced by nothing else: as members of a static liblammps they would be dropped by the linker
+# ("unknown drag law"). They are their own static library, linked whole, as in the package's own build.
+file(GLOB USER-FLUIDBED_DRAG_SOURCES CONFIGURE_DEPENDS ${LAMMPS_SOURCE_DIR}/USER-FLUIDBED/core/drag/*.cpp)
 file(GLOB_RECURSE USER-FLUIDBED_CORE_SOURCES CONFIGURE_DEPENDS ${LAMMPS_SOURCE_DIR}/USER-FLUIDBED/core/*.cpp)
+list(REMOVE_ITEM USER-FLUIDBED_CORE_SOURCES ${USER-FLUIDBED_DRAG_SOURCES})
+add_library(fluidbed_drag STATIC ${USER-FLUIDBED_DRAG_SOURCES})
+target_include_directories(fluidbed_drag PRIVATE ${LAMMPS_SOURCE_DIR}/USER-FLUIDBED/core)
+set_target_properties(fluidbed_drag PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON
+                                               OUTPUT_NAME lammps_fluidbed_drag${LAMMPS_MACHINE})
 target_sources(lammps PRIVATE ${USER-FLUIDBED_CORE_SOURCES})
 target_include_directories(lammps PRIVATE ${LAMMPS_SOURCE_DIR}/USER-FLUIDBED/core)
-target_link_libraries(lammps PRIVATE Eigen3::Eigen)
+target_link_libraries(lammps PRIVATE Eigen3::Eigen "$<LINK_LIBRARY:WHOLE_ARCHIVE,fluidbed_drag>")

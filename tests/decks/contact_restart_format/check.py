@@ -32,14 +32,12 @@ Checks:
   name, record version).
 """
 import os
-import re
 import shutil
 import struct
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
-from fluidbed_testlib import Checks, deck_args, lammps_year, lmp_env, read_dump, run_lmp  # noqa: E402
+from fluidbed_testlib import Checks, deck_args, lammps_year, read_dump, run_lmp  # noqa: E402
 
 args = deck_args(__doc__)
 checks = Checks("contact_restart_format.np%d" % args.np)
@@ -80,13 +78,7 @@ def worst_difference(a, b, what):
 # tolerance of runs that must agree: the same arithmetic up to the order of the sums over ranks
 TOL = 1e-12 if args.np == 1 else 1e-10
 old_forces = snapshots(os.path.join(here, "forces.old"))
-# lammps_year reads the year at the end of the version line, which a "- Update N" suffix (29 Sep 2021
-# - Update 2) hides: then the year of the release date
 year = lammps_year(args.lmp)
-if year == 0:
-    out = subprocess.run([args.lmp, "-h"], stdout=subprocess.PIPE, universal_newlines=True, env=lmp_env()).stdout
-    m = re.search(r"Simulator - \d+ \w+ (\d{4})", out)
-    year = int(m.group(1)) if m else 0
 # (fixture, compare forces): a 2025 build also reads the 2021 file (LAMMPS' compatibility mode), but
 # LAMMPS' own cross-version reading changes the state (the old 2025 build gives the same other forces
 # from it as this one): there, the pair's records are checked, not the forces
