@@ -14,6 +14,7 @@ FixStyle(fluidbed/cfd,FixFluidbedCFD);
 
 #include "fix.h"
 #include "fluidbed_coupling.h"
+#include "fluidbed_lammps_compat.h"
 #include "fluidbed_particle_geometry.h"
 #include "fluidbed_rank_error.h"
 
@@ -32,6 +33,10 @@ FixStyle(fluidbed/cfd,FixFluidbedCFD);
 
 namespace LAMMPS_NS {
 
+#if FLUIDBED_HAVE_GRID3D
+class FluidbedGridOutput;  // fluidbed_grid_output.h
+#endif
+
 // The grid knows the coupled particles only through FluidbedCoupledParticles (fluidbed_coupling.h).
 class FixFluidbedCFD : public Fix {
  public:
@@ -44,6 +49,14 @@ class FixFluidbedCFD : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
   double memory_usage() override;
+#if FLUIDBED_HAVE_GRID3D
+  // per-grid data (LAMMPS 2023+): grid "grid", data porosity, velocity[3], pressure, ... (fluidbed_grid_output.h)
+  void reset_grid() override;
+  int get_grid_by_name(const std::string &, int &) override;
+  void *get_grid_by_index(int) override;
+  int get_griddata_by_name(int, const std::string &, int &) override;
+  void *get_griddata_by_index(int) override;
+#endif
 
   // ---- coupling interface used by fix fluidbed/drag (one drag fix per grid)
   // the particles coupled to this grid (one set); detach: only if p is the attached one
@@ -105,6 +118,19 @@ class FixFluidbedCFD : public Fix {
   int vtk_every;
   std::string vtk_prefix;
   fluidbed::fluid::RunningMean vtk_mean;  // of the owned cells' fields (field-major), time-averaged file
+  // the output fields of the owned cells, field-major: eps, u (3), p_dyn, p_total, solids fraction per species
+  // (nspecies of them), then k, epsilon, mu_t with k-epsilon (the VTK files and the per-grid data)
+  std::vector<double> owned_fields(int nspecies) const;
+
+#if FLUIDBED_HAVE_GRID3D
+  // per-grid data: created by the first get_grid_by_name, refreshed by update_outputs (after every deposit
+  // and fluid step, a new decomposition and a restart)
+  std::unique_ptr<FluidbedGridOutput> grid_output;
+  int grid_output_ns = 0;  // its solids_fraction columns
+  void ensure_grid_output();
+  void setup_grid_output();    // (collective) Grid3d of the current decomposition, after the fix's boxes
+  void refresh_grid_output();  // (collective) the current fields into its arrays
+#endif
 
   // decomposition: the owned box of this rank's subdomain, the halo width the particles need
   fluidbed::fluid::CellBox owned_box() const;

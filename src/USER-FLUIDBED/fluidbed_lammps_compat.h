@@ -29,6 +29,14 @@
 #endif
 #endif
 
+// Per-grid output (Fix::pergrid_flag, get_grid_by_name ..., dump grid, fix ave/grid) came with Grid3d in
+// LAMMPS 8 Feb 2023; fix fluidbed/cfd exposes its fields as per-grid data only then (fluidbed_grid_output.h).
+#if FLUIDBED_LAMMPS_VERSION_NUMBER >= 20230208
+#define FLUIDBED_HAVE_GRID3D 1
+#else
+#define FLUIDBED_HAVE_GRID3D 0
+#endif
+
 namespace LAMMPS_NS {
 namespace fluidbed_compat {
 
