@@ -2,11 +2,6 @@
 // fluid_solver.h.
 #include "fluid_solver.h"
 
-#include <Eigen/IterativeLinearSolvers>
-#include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
-#include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -28,34 +23,6 @@ Side side_of(const Grid &g, int d, int s, int q)
 }
 
 }  // namespace
-
-struct FluidSolver::PressureSolverCache {
-  using Matrix = Eigen::SparseMatrix<double>;
-  std::vector<int> column;  // per ext cell: compact index of its owned image on this rank, or -1
-  Matrix A;                 // rows and columns of the owned cells (couplings to other ranks dropped)
-  std::vector<Eigen::Triplet<double>> triplets;
-  struct Remote {
-    int row;
-    std::size_t ghost;
-    double coef;
-  };
-  std::vector<Remote> remote;  // couplings to cells owned by other ranks
-  Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>> ic;
-  Eigen::SimplicialLDLT<Matrix, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
-  Eigen::VectorXd diag;
-  std::vector<double> ghost_work;  // ext-box vector for the matrix-vector product
-  bool analysed = false;
-  // deflation: coarse index of every ext cell (-1: none), rows of A W, E = W^T A W and its factor
-  int ncoarse = 0;
-  std::vector<int> group;
-  struct Entry {
-    int row, col;
-    double value;
-  };
-  std::vector<Entry> aw;
-  Eigen::MatrixXd E;
-  Eigen::LLT<Eigen::MatrixXd> coarse;
-};
 
 FluidSolver::FluidSolver(const Grid &g, const FluidParams &p) :
     FluidSolver(Block::whole(g), p, nullptr)
@@ -109,29 +76,47 @@ int FluidSolver::set_solids_volume(const std::vector<double> &solids_volume)
   halo_->forward({&eps}, true);
   return floored;
 }
-
+// One fluid step (fluid_solver.h): 1. predictor, 2. face fluxes and the pressure system of the projection,
+// 3. corrected fluxes and velocities, then the report.
 StepReport FluidSolver::step(double dt, double U0)
 {
   if (!(dt > 0.0)) throw std::invalid_argument("fluid time step must be > 0");
   StepReport rep;
-  const Grid &g = grid();
+  halo_->forward({&beta, &mu_t});
   const std::size_t nc = blk_.size();
-  const std::vector<std::size_t> &owned = blk_.owned_cells();
-  const double V = g.cell_volume();
-  const double rho = par_.rho, mu = par_.mu;
-  const std::size_t stride[3] = {blk_.stride(0), blk_.stride(1), blk_.stride(2)};
-  HaloExchange &hx = *halo_;
-  hx.forward({&beta, &mu_t});
-
-  // ---- 1. predictor u* and D = eps/a, a = rho eps/dt + beta
-  // u*, the explicit force density (sources, convection, viscous), a and D
-  std::array<std::vector<double>, 3> &us = us_, &E = E_;
-  std::vector<double> &a = a_, &D = D_;
-  if (a.size() != nc) {
-    for (auto *v : {&us[0], &us[1], &us[2], &E[0], &E[1], &E[2], &coef_[0], &coef_[1], &coef_[2], &Fstar_[0],
+  if (a_.size() != nc) {
+    for (auto *v : {&us_[0], &us_[1], &us_[2], &E_[0], &E_[1], &E_[2], &coef_[0], &coef_[1], &coef_[2], &Fstar_[0],
                     &Fstar_[1], &Fstar_[2], &a_, &D_, &coef_out_, &b_})
       v->assign(nc, 0.0);
   }
+  predictor(dt, U0);
+  face_fluxes(dt);
+  pressure_rhs(dt, U0);
+  solve_pressure(rep);
+  halo_->forward({&p});
+  correct_fluxes(dt, U0);
+  reconstruct_velocities(U0);
+  have_old_flux_ = true;
+  halo_->forward({&u[0], &u[1], &u[2], &gradp[0], &gradp[1], &gradp[2], &p}, true);
+  diagnostics(dt, U0, rep);
+  return rep;
+}
+
+// Step 1 (fluid_solver.h): the predictor of the momentum equation
+//   d(rho eps u)/dt + div(rho eps u u) = -grad p - F_pf + div(eps tau) + rho eps g,
+// with the drag implicit: (rho eps/dt + beta) u* = rho eps_old u^n/dt + S + explicit terms, the explicit
+// terms first-order upwind convection and the viscous stress div(eps mu grad u). Sets u* (us_), the
+// explicit force density E_ (sources, convection, viscous), a_ = rho eps/dt + beta and D_ = eps/a_; fills
+// the ghosts of E_.
+void FluidSolver::predictor(double dt, double U0)
+{
+  const Grid &g = grid();
+  const double V = g.cell_volume();
+  const double rho = par_.rho, mu = par_.mu;
+  const std::size_t stride[3] = {blk_.stride(0), blk_.stride(1), blk_.stride(2)};
+  std::array<std::vector<double>, 3> &us = us_, &E = E_;
+  std::vector<double> &a = a_, &D = D_;
+  const std::vector<std::size_t> &owned = blk_.owned_cells();
   for (std::size_t c : owned) {
     int ijk[3];
     blk_.coords(c, ijk);
@@ -175,11 +160,23 @@ StepReport FluidSolver::step(double dt, double U0)
       E[m][c] = rhs[m] - rho * eps_old[c] * u[m][c] / dt;
     }
   }
-  hx.forward({&E[0], &E[1], &E[2]});
+  halo_->forward({&E[0], &E[1], &E[2]});
+}
 
-  // ---- 2. face coefficients and pressure-free fluxes of the + faces from the face momentum balance
+// Step 2 (fluid_solver.h), the face momentum balance of the normal velocity: a_f = rho eps_f/dt + beta_f,
+// beta_f = eps_f (beta_a/eps_a + beta_b/eps_b)/2, and the face fluxes F_f = eps_f (u*_f - D_f dp/dn) A_f,
+// D_f = eps_f/a_f. Sets, per + face, the pressure-free flux Fstar_ = eps_f u*_f A_f and the coefficient
+// coef_ = eps_f D_f A_f/h of the pressure difference (coef_out_ at the outlet); fills their ghosts.
+void FluidSolver::face_fluxes(double dt)
+{
+  const Grid &g = grid();
+  const double rho = par_.rho;
+  const std::size_t stride[3] = {blk_.stride(0), blk_.stride(1), blk_.stride(2)};
+  const std::array<std::vector<double>, 3> &us = us_, &E = E_;
+  const std::vector<double> &D = D_;
   std::array<std::vector<double>, 3> &coef = coef_, &Fstar = Fstar_;
-  std::vector<double> &coef_out = coef_out_, &b = b_;
+  std::vector<double> &coef_out = coef_out_;
+  const std::vector<std::size_t> &owned = blk_.owned_cells();
   for (std::size_t c : owned) {
     int ijk[3];
     blk_.coords(c, ijk);
@@ -210,8 +207,20 @@ StepReport FluidSolver::step(double dt, double U0)
       }
     }
   }
-  hx.forward({&coef[0], &coef[1], &coef[2], &Fstar[0], &Fstar[1], &Fstar[2]});
-  // right-hand side b_c = sum_minus Fstar - sum_plus Fstar - V (eps - eps_old)/dt (inlet flux U0 A enters)
+  halo_->forward({&coef[0], &coef[1], &coef[2], &Fstar[0], &Fstar[1], &Fstar[2]});
+}
+
+// Right-hand side of the pressure system: the discrete continuity equation d(eps)/dt + div(eps u) = 0
+// with the fluxes of step 2 inserted,
+//   b_c = sum_minus Fstar - sum_plus Fstar - V (eps - eps_old)/dt  (the inlet flux U0 A enters).
+void FluidSolver::pressure_rhs(double dt, double U0)
+{
+  const Grid &g = grid();
+  const double V = g.cell_volume();
+  const std::size_t stride[3] = {blk_.stride(0), blk_.stride(1), blk_.stride(2)};
+  const std::array<std::vector<double>, 3> &Fstar = Fstar_;
+  std::vector<double> &b = b_;
+  const std::vector<std::size_t> &owned = blk_.owned_cells();
   for (std::size_t c : owned) {
     int ijk[3];
     blk_.coords(c, ijk);
@@ -225,10 +234,59 @@ StepReport FluidSolver::step(double dt, double U0)
     }
     b[c] = bc;
   }
-  solve_pressure(coef, coef_out, b, rep);
-  hx.forward({&p});
+}
 
-  // ---- 3. fluxes, face and cell pressure gradients, corrected velocities
+// The symmetric positive definite system (A p)_c = sum_f coef_f (p_c - p_nb) + coef_out p_c (7-point
+// stencil) of the owned rows, from the face coefficients of step 2: assembled here, solved by the deflated
+// PCG (pressure_pcg.h) warm-started from the previous pressure.
+void FluidSolver::solve_pressure(StepReport &rep)
+{
+  if (!pcg_) pcg_ = std::make_shared<PressurePcg>(blk_, halo_, resolved_preconditioner(), par_.deflation);
+  PressurePcg &pcg = *pcg_;
+  const Grid &g = grid();
+  const std::vector<std::size_t> &owned = blk_.owned_cells();
+  const int n = int(owned.size());
+  const std::size_t stride[3] = {blk_.stride(0), blk_.stride(1), blk_.stride(2)};
+  const std::array<std::vector<double>, 3> &coef = coef_;
+  pcg.begin_assembly();
+  for (int m = 0; m < n; m++) {
+    const std::size_t c = owned[m];
+    int ijk[3];
+    blk_.coords(c, ijk);
+    double diag = (ijk[2] == g.n[2] - 1) ? coef_out_[c] : 0.0;
+    for (int d = 0; d < 3; d++)
+      for (int s = -1; s <= 1; s += 2) {
+        if (side_of(g, d, s, ijk[d]) != Side::Interior) continue;
+        const std::size_t nb = s > 0 ? c + stride[d] : c - stride[d];
+        const double cf = s > 0 ? coef[d][c] : coef[d][nb];
+        diag += cf;
+        if (pcg.row_of(nb) == m) {
+          diag -= cf;  // a single periodic cell is its own neighbour: no coupling
+          continue;
+        }
+        pcg.add_coupling(m, nb, cf);
+      }
+    pcg.set_diagonal(m, diag);
+  }
+  pcg.factorize();
+  const PressurePcg::Result res = pcg.solve(b_, p, par_.tol, par_.maxiter);
+  rep.iterations = res.iterations;
+  rep.residual = res.residual;
+  rep.converged = res.converged;
+}
+
+// Step 3 (fluid_solver.h), the projection: the face fluxes F_f = Fstar_f - coef_f (p_nb - p_c) of the
+// corrected face velocities u_f = u*_f - D_f dp/dn, the face gradients of p_d (at a wall or the inlet the
+// gradient consistent with the face momentum balance and the prescribed normal velocity) and the cell
+// gradient, the mean of the two face gradients, handed to the particles.
+void FluidSolver::correct_fluxes(double dt, double U0)
+{
+  const Grid &g = grid();
+  const double rho = par_.rho;
+  const std::size_t stride[3] = {blk_.stride(0), blk_.stride(1), blk_.stride(2)};
+  const std::array<std::vector<double>, 3> &E = E_, &coef = coef_, &Fstar = Fstar_;
+  const std::vector<double> &a = a_, &D = D_, &coef_out = coef_out_;
+  const std::vector<std::size_t> &owned = blk_.owned_cells();
   for (std::size_t c : owned) {
     int ijk[3];
     blk_.coords(c, ijk);
@@ -260,28 +318,43 @@ StepReport FluidSolver::step(double dt, double U0)
       gradp[d][c] = 0.5 * gsum;
     }
   }
-  hx.forward({&flux[0], &flux[1], &flux[2]});
-  // flux through the - face of owned cell c along d
-  auto minus_flux = [&](std::size_t c, const int ijk[3], int d) {
-    const Side t = side_of(g, d, -1, ijk[d]);
-    if (t == Side::Interior) return flux[d][c - stride[d]];
-    return t == Side::Inlet ? U0 * g.face_area(d) : 0.0;
-  };
-  // cell velocities reconstructed from the face fluxes (mean superficial velocity of the two faces along each
-  // direction, over the cell porosity).
-  // Correcting u* with the averaged cell gradient instead admits an odd-even velocity/pressure mode that a
-  // porosity jump (the top of a bed) excites; the reconstruction is free of it and keeps u consistent with
-  // the fluxes that satisfy continuity.
+  halo_->forward({&flux[0], &flux[1], &flux[2]});
+}
+
+// flux through the - face of owned cell c along d
+double FluidSolver::minus_flux(std::size_t c, const int ijk[3], int d, double U0) const
+{
+  const Grid &g = grid();
+  const Side t = side_of(g, d, -1, ijk[d]);
+  if (t == Side::Interior) return flux[d][c - blk_.stride(d)];
+  return t == Side::Inlet ? U0 * g.face_area(d) : 0.0;
+}
+
+// Step 3 (fluid_solver.h): cell velocities reconstructed from the face fluxes (mean superficial velocity of
+// the two faces along each direction, over the cell porosity), u_c = (F_- + F_+)/(2 eps_c A).
+// Correcting u* with the averaged cell gradient instead admits an odd-even velocity/pressure mode that a
+// porosity jump (the top of a bed) excites; the reconstruction is free of it and keeps u consistent with
+// the fluxes that satisfy continuity.
+void FluidSolver::reconstruct_velocities(double U0)
+{
+  const Grid &g = grid();
+  const std::vector<std::size_t> &owned = blk_.owned_cells();
   for (std::size_t c : owned) {
     int ijk[3];
     blk_.coords(c, ijk);
     for (int d = 0; d < 3; d++)
-      u[d][c] = 0.5 * (flux[d][c] + minus_flux(c, ijk, d)) / (g.face_area(d) * eps[c]);
+      u[d][c] = 0.5 * (flux[d][c] + minus_flux(c, ijk, d, U0)) / (g.face_area(d) * eps[c]);
   }
-  have_old_flux_ = true;
-  hx.forward({&u[0], &u[1], &u[2], &gradp[0], &gradp[1], &gradp[2], &p}, true);
+}
 
-  // ---- diagnostics
+// The step report: the residual of the continuity equation, max |sum of outward fluxes + V d(eps)/dt| / A_z,
+// the CFL number, the inflow and outflow; throws if the solution is not finite (collective).
+void FluidSolver::diagnostics(double dt, double U0, StepReport &rep) const
+{
+  const Grid &g = grid();
+  const double V = g.cell_volume();
+  HaloExchange &hx = *halo_;
+  const std::vector<std::size_t> &owned = blk_.owned_cells();
   const double Az = g.face_area(2);
   double mx[3] = {0.0, 0.0, 0.0};  // continuity, cfl, non-finite flag
   double outflow = 0.0;
@@ -290,7 +363,7 @@ StepReport FluidSolver::step(double dt, double U0)
     blk_.coords(c, ijk);
     double div = V * (eps[c] - eps_old[c]) / dt, cfl = 0.0;
     for (int d = 0; d < 3; d++) {
-      div += flux[d][c] - minus_flux(c, ijk, d);
+      div += flux[d][c] - minus_flux(c, ijk, d, U0);
       cfl += std::fabs(u[d][c]) * dt / g.h[d];
     }
     mx[0] = std::max(mx[0], std::fabs(div) / Az);
@@ -304,247 +377,11 @@ StepReport FluidSolver::step(double dt, double U0)
   rep.cfl = mx[1];
   rep.outflow = hx.sum(outflow);
   rep.inflow = U0 * Az * g.n[0] * g.n[1];
-  return rep;
-}
-
-void FluidSolver::solve_pressure(const std::array<std::vector<double>, 3> &coef, const std::vector<double> &cout,
-                                 const std::vector<double> &bfield, StepReport &rep)
-{
-  // The symmetric positive definite system (A p)_c = sum_f coef_f (p_c - p_nb) + coef_out p_c (7-point
-  // stencil) of the owned rows, solved by deflated, preconditioned conjugate gradients warm-started from
-  // the previous pressure (see fluid_solver.h for the parallel design).
-  const Grid &g = grid();
-  const std::vector<std::size_t> &owned = blk_.owned_cells();
-  const int n = int(owned.size());
-  const std::size_t stride[3] = {blk_.stride(0), blk_.stride(1), blk_.stride(2)};
-  HaloExchange &hx = *halo_;
-  if (!pcache_) {
-    pcache_ = std::make_shared<PressureSolverCache>();
-    PressureSolverCache &pc = *pcache_;
-    pc.column.assign(blk_.size(), -1);
-    for (int m = 0; m < n; m++) pc.column[owned[m]] = m;
-    for (std::size_t c = 0; c < blk_.size(); c++) {
-      int ijk[3], w[3];
-      blk_.coords(c, ijk);
-      bool ok = true;
-      for (int d = 0; d < 3 && ok; d++) ok = (w[d] = blk_.wrap(d, ijk[d])) >= 0;
-      if (ok && !blk_.owns(ijk[0], ijk[1], ijk[2]) && blk_.owns(w[0], w[1], w[2]))
-        pc.column[c] = pc.column[blk_.local(w[0], w[1], w[2])];  // a periodic image of an owned cell
-    }
-    pc.A.resize(n, n);
-    pc.ghost_work.assign(blk_.size(), 0.0);
-    // coarse space: slabs of z-layers of every rank's block, numbered rank by rank
-    const int nr = hx.nranks();
-    const bool exact = nr == 1 && resolved_preconditioner() == Preconditioner::Cholesky;
-    const int per_rank =
-        (par_.deflation <= 0 || exact) ? 0 : std::max(1, std::min(par_.deflation, kMaxCoarse / nr));
-    const int nzo = blk_.owned().hi[2] - blk_.owned().lo[2];
-    const int myslabs = n > 0 ? std::min(per_rank, nzo) : 0;
-    std::vector<double> counts(nr, 0.0);
-    counts[hx.rank()] = myslabs;
-    hx.sum(counts.data(), nr);
-    int offset = 0;
-    for (int r = 0; r < hx.rank(); r++) offset += int(counts[r]);
-    pc.ncoarse = 0;
-    for (int r = 0; r < nr; r++) pc.ncoarse += int(counts[r]);
-    std::vector<double> gid(blk_.size(), -1.0);
-    for (int m = 0; m < n && myslabs > 0; m++) {
-      int ijk[3];
-      blk_.coords(owned[m], ijk);
-      gid[owned[m]] = offset + (long(ijk[2] - blk_.owned().lo[2]) * myslabs) / nzo;
-    }
-    hx.forward({&gid});
-    pc.group.assign(blk_.size(), -1);
-    for (std::size_t c = 0; c < blk_.size(); c++) pc.group[c] = int(gid[c]);
-  }
-  PressureSolverCache &pc = *pcache_;
-  const int K = pc.ncoarse;
-  pc.triplets.clear();
-  pc.remote.clear();
-  pc.diag.resize(n);
-  pc.aw.clear();          // rows of A W: (row, coarse index, value)
-  pc.E.setZero(K, K);     // W^T A W, this rank's rows
-  for (int m = 0; m < n; m++) {
-    const std::size_t c = owned[m];
-    int ijk[3];
-    blk_.coords(c, ijk);
-    double diag = (ijk[2] == g.n[2] - 1) ? cout[c] : 0.0;
-    const int gc = K ? pc.group[c] : -1;
-    for (int d = 0; d < 3; d++)
-      for (int s = -1; s <= 1; s += 2) {
-        if (side_of(g, d, s, ijk[d]) != Side::Interior) continue;
-        const std::size_t nb = s > 0 ? c + stride[d] : c - stride[d];
-        const double cf = s > 0 ? coef[d][c] : coef[d][nb];
-        diag += cf;
-        const int col = pc.column[nb];
-        if (col == m) {
-          diag -= cf;  // a single periodic cell is its own neighbour: no coupling
-          continue;
-        }
-        if (col >= 0) pc.triplets.emplace_back(m, col, -cf);
-        else pc.remote.push_back({m, nb, cf});
-        if (K) {
-          pc.aw.push_back({m, pc.group[nb], -cf});
-          pc.E(gc, pc.group[nb]) -= cf;
-        }
-      }
-    pc.triplets.emplace_back(m, m, diag);
-    pc.diag[m] = diag;
-    if (K) {
-      pc.aw.push_back({m, gc, diag});
-      pc.E(gc, gc) += diag;
-    }
-  }
-  pc.A.setFromTriplets(pc.triplets.begin(), pc.triplets.end());
-  const bool distributed = hx.nranks() > 1;
-  const Preconditioner kind = resolved_preconditioner();
-  const bool use_ic = kind == Preconditioner::IncompleteCholesky && n > 0;
-  const bool use_ldlt = kind == Preconditioner::Cholesky && n > 0;
-  double bad = 0.0;
-  if (use_ic) {
-    if (!pc.analysed) {
-      pc.ic.analyzePattern(pc.A);
-      pc.analysed = true;
-    }
-    pc.ic.factorize(pc.A);
-    if (pc.ic.info() != Eigen::Success) bad = 1.0;
-  } else if (use_ldlt) {
-    if (!pc.analysed) {
-      pc.ldlt.analyzePattern(pc.A);
-      pc.analysed = true;
-    }
-    pc.ldlt.factorize(pc.A);
-    if (pc.ldlt.info() != Eigen::Success) bad = 1.0;
-  }
-  if (hx.max(bad) > 0.0) throw std::runtime_error("pressure preconditioner failed (matrix not SPD?)");
-  if (K) {
-    hx.sum(pc.E.data(), K * K);
-    pc.coarse.compute(pc.E);
-    if (pc.coarse.info() != Eigen::Success) throw std::runtime_error("pressure coarse matrix is not SPD");
-  }
-
-  Eigen::VectorXd b(n), x(n), r(n), z(n), dir(n), q(n), t(n);
-  Eigen::VectorXd s(K + 1), cvec(K);
-  for (int m = 0; m < n; m++) {
-    b[m] = bfield[owned[m]];
-    x[m] = p[owned[m]];
-  }
-  auto matvec = [&](const Eigen::VectorXd &v, Eigen::VectorXd &out) {
-    out = pc.A * v;
-    if (!distributed) return;
-    for (int m = 0; m < n; m++) pc.ghost_work[owned[m]] = v[m];
-    hx.forward({&pc.ghost_work});
-    for (const auto &e : pc.remote) out[e.row] -= e.coef * pc.ghost_work[e.ghost];
-  };
-  auto precondition = [&](const Eigen::VectorXd &res, Eigen::VectorXd &out) {
-    if (use_ic) out = pc.ic.solve(res);
-    else if (use_ldlt) out = pc.ldlt.solve(res);
-    else if (n > 0) out = res.cwiseQuotient(pc.diag);
-  };
-  // s[0..K) = W^T v (reduced; with one extra slot for a dot product reduced with it)
-  auto restrict_to_coarse = [&](const Eigen::VectorXd &v, double extra) {
-    s.setZero();
-    for (int m = 0; m < n; m++) s[pc.group[owned[m]]] += v[m];
-    s[K] = extra;
-    hx.sum(s.data(), K + 1);
-  };
-  auto subtract_aw = [&](const Eigen::VectorXd &c, Eigen::VectorXd &v) {  // v -= A W c
-    for (const auto &e : pc.aw) v[e.row] -= e.value * c[e.col];
-  };
-  auto dot2 = [&](const Eigen::VectorXd &a1, const Eigen::VectorXd &b1, const Eigen::VectorXd &a2,
-                  const Eigen::VectorXd &b2, double out[2]) {
-    out[0] = n ? a1.dot(b1) : 0.0;
-    out[1] = n ? a2.dot(b2) : 0.0;
-    hx.sum(out, 2);
-  };
-  const double bnorm2 = hx.sum(n ? b.squaredNorm() : 0.0);
-  if (bnorm2 == 0.0) {
-    for (int m = 0; m < n; m++) p[owned[m]] = 0.0;
-    rep.iterations = 0;
-    rep.residual = 0.0;
-    return;
-  }
-  const double threshold = par_.tol * par_.tol * bnorm2;
-  double rr_rz[2] = {0.0, 0.0};
-  int it = 0;
-  if (!K) {
-    // preconditioned CG
-    matvec(x, q);
-    r = b - q;
-    precondition(r, z);
-    dot2(r, r, r, z, rr_rz);
-    dir = z;
-    while (rr_rz[0] >= threshold && it < par_.maxiter) {
-      matvec(dir, q);
-      const double dq = hx.sum(n ? dir.dot(q) : 0.0);
-      const double alpha = rr_rz[1] / dq;
-      x += alpha * dir;
-      r -= alpha * q;
-      precondition(r, z);
-      const double rz_old = rr_rz[1];
-      dot2(r, r, r, z, rr_rz);
-      it++;
-      if (!std::isfinite(rr_rz[0])) break;
-      dir = z + (rr_rz[1] / rz_old) * dir;
-    }
-  } else {
-    // deflated PCG, "A-DEF2" of Tang et al. 2009 (the variant robust to rounding): start from
-    // x = Q b + P^T x_warm, so that W^T r = 0, and precondition with y = P^T M^-1 r + Q r
-    // = z - W E^-1 W^T (A z - r), z = M^-1 r. A y follows from A z without a second product, and A p by
-    // the recurrence of p, so one matrix-vector product per iteration.
-    matvec(x, q);
-    t = b - q;
-    restrict_to_coarse(t, 0.0);
-    cvec = pc.coarse.solve(s.head(K));
-    for (int m = 0; m < n; m++) x[m] += cvec[pc.group[owned[m]]];
-    r = t;
-    subtract_aw(cvec, r);  // r = b - A x
-    Eigen::VectorXd ap(n), ay(n);
-    double rho_old = 0.0;
-    while (it < par_.maxiter) {
-      precondition(r, z);
-      matvec(z, t);                                 // t = A z
-      ay = t - r;
-      restrict_to_coarse(ay, n ? r.squaredNorm() : 0.0);  // W^T (A z - r), and (r, r)
-      rr_rz[0] = s[K];
-      if (!(rr_rz[0] >= threshold)) break;          // converged (or NaN: caught below)
-      cvec = pc.coarse.solve(s.head(K));
-      for (int m = 0; m < n; m++) z[m] -= cvec[pc.group[owned[m]]];
-      ay = t;
-      subtract_aw(cvec, ay);                        // A y = A z - A W c
-      const double rho = hx.sum(n ? r.dot(z) : 0.0);
-      if (it == 0) {
-        dir = z;
-        ap = ay;
-      } else {
-        const double beta = rho / rho_old;
-        dir = z + beta * dir;
-        ap = ay + beta * ap;
-      }
-      rho_old = rho;
-      const double pap = hx.sum(n ? dir.dot(ap) : 0.0);
-      const double alpha = rho / pap;
-      x += alpha * dir;
-      r -= alpha * ap;
-      it++;
-    }
-    if (it == par_.maxiter) rr_rz[0] = hx.sum(n ? r.squaredNorm() : 0.0);
-  }
-  if (!std::isfinite(rr_rz[0]) || hx.max((n && !x.allFinite()) ? 1.0 : 0.0) > 0.0)
-    throw std::runtime_error("pressure solve diverged (NaN/Inf in the solution)");
-  for (int m = 0; m < n; m++) p[owned[m]] = x[m];
-  rep.iterations = it;
-  rep.residual = std::sqrt(rr_rz[0] / bnorm2);
-  rep.converged = rr_rz[0] < threshold;
 }
 
 Preconditioner FluidSolver::resolved_preconditioner() const
 {
-  if (par_.precond != Preconditioner::Auto) return par_.precond;
-  std::array<std::size_t, 3> e;
-  for (int d = 0; d < 3; d++) e[d] = std::size_t(std::max(0, blk_.owned().hi[d] - blk_.owned().lo[d]));
-  std::sort(e.begin(), e.end());
-  return e[0] * e[1] <= kAutoCholeskyBand ? Preconditioner::Cholesky : Preconditioner::IncompleteCholesky;
+  return resolve_preconditioner(par_.precond, blk_.owned());
 }
 
 double FluidSolver::inlet_dynamic_pressure() const

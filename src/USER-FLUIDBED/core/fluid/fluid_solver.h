@@ -46,6 +46,7 @@
 
 #include "block.h"
 #include "grid.h"
+#include "pressure_pcg.h"  // Preconditioner, kMaxCoarse
 
 #include <array>
 #include <memory>
@@ -53,19 +54,6 @@
 #include <vector>
 
 namespace fluidbed::fluid {
-
-// Preconditioner of the pressure CG, per rank's block of owned rows (block Jacobi across ranks):
-//   Cholesky            exact sparse Cholesky factor (LDL^T, AMD ordering) of the block: on one rank the
-//                       CG then converges in one iteration; memory grows faster than the cells (fill-in)
-//   IncompleteCholesky  incomplete Cholesky factor (Eigen, natural ordering): O(cells) memory
-//   Jacobi              the diagonal
-//   Auto                Cholesky for thin blocks, whose two smaller cell counts multiply to at most
-//                       kAutoCholeskyBand (2-D and column grids: the factor of such a banded matrix costs
-//                       ~ cells x band^2), else IncompleteCholesky (3-D blocks: the fill-in of the exact
-//                       factor makes it slower than IC from ~10^4 cells on)
-enum class Preconditioner { Auto, Cholesky, IncompleteCholesky, Jacobi };
-constexpr std::size_t kAutoCholeskyBand = 64;
-constexpr int kMaxCoarse = 128;
 
 struct FluidParams {
   double rho = 1000.0;      // fluid density [kg/m^3]
@@ -75,7 +63,7 @@ struct FluidParams {
   double tol = 1.0e-10;     // pressure solve: relative residual ||b - A p|| / ||b||
   int maxiter = 10000;      // pressure solve: iteration limit
   int deflation = 64;       // pressure solve: coarse (deflation) vectors per rank, 0 = none (fluid_solver.h)
-  Preconditioner precond = Preconditioner::Auto;
+  Preconditioner precond = Preconditioner::Auto;  // pressure_pcg.h
 };
 
 struct StepReport {
@@ -156,14 +144,19 @@ class FluidSolver {
   std::vector<double> a_, D_, coef_out_, b_;
   bool have_old_flux_ = false;
   std::vector<const std::vector<double> *> state_fields() const;
-  // the pressure matrix and its preconditioner, kept between steps: the sparsity pattern never changes, so
-  // its analysis (the fill-reducing ordering of the incomplete Cholesky factor) is done once
-  struct PressureSolverCache;
-  std::shared_ptr<PressureSolverCache> pcache_;
+  // the pressure matrix and its preconditioner, kept between steps (made on the first step: collective)
+  std::shared_ptr<PressurePcg> pcg_;
 
   void init_fields();
-  void solve_pressure(const std::array<std::vector<double>, 3> &coef, const std::vector<double> &coef_out,
-                      const std::vector<double> &b, StepReport &rep);
+  // the parts of step(), in order (fluid_solver.cpp; the numbers are those of the steps above)
+  void predictor(double dt, double U0);           // 1. u*, E_, a_, D_
+  void face_fluxes(double dt);                    // 2. coef_, coef_out_, Fstar_
+  void pressure_rhs(double dt, double U0);        // 2. b_ (continuity)
+  void solve_pressure(StepReport &rep);           // 2. assembly and solution of the pressure system -> p
+  void correct_fluxes(double dt, double U0);      // 3. flux, gradp, inlet_grad_
+  void reconstruct_velocities(double U0);         // 3. u
+  void diagnostics(double dt, double U0, StepReport &rep) const;
+  double minus_flux(std::size_t c, const int ijk[3], int d, double U0) const;
 };
 
 }  // namespace fluidbed::fluid

@@ -1,0 +1,75 @@
+// Distributed deflated preconditioned conjugate gradients for the pressure system of the fluid solver
+// (plain C++, no LAMMPS headers; the Eigen state is kept in pressure_pcg.cpp).
+//
+// The matrix is symmetric positive definite with one row per owned cell of a rank's Block; a row couples
+// to cells of its own block (or their periodic images) and to ghost cells owned by other ranks. Per CG
+// iteration: one narrow ghost exchange for the matrix-vector product and one reduction of two dot
+// products; the preconditioner is block Jacobi across the ranks, each block the (incomplete) Cholesky
+// factor or the diagonal of the rank's owned rows. The deflation (Nicolaides 1987; Frank & Vuik 2001
+// "subdomain deflation"; A-DEF2 of Tang et al. 2009) uses piecewise-constant coarse vectors, one per slab
+// of z-layers of each rank's block; fluid_solver.h describes why and how many.
+#pragma once
+
+#include "block.h"
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace fluidbed::fluid {
+
+// Preconditioner of the pressure CG, per rank's block of owned rows (block Jacobi across ranks):
+//   Cholesky            exact sparse Cholesky factor (LDL^T, AMD ordering) of the block: on one rank the
+//                       CG then converges in one iteration; memory grows faster than the cells (fill-in)
+//   IncompleteCholesky  incomplete Cholesky factor (Eigen, natural ordering): O(cells) memory
+//   Jacobi              the diagonal
+//   Auto                Cholesky for thin blocks, whose two smaller cell counts multiply to at most
+//                       kAutoCholeskyBand (2-D and column grids: the factor of such a banded matrix costs
+//                       ~ cells x band^2), else IncompleteCholesky (3-D blocks: the fill-in of the exact
+//                       factor makes it slower than IC from ~10^4 cells on)
+enum class Preconditioner { Auto, Cholesky, IncompleteCholesky, Jacobi };
+constexpr std::size_t kAutoCholeskyBand = 64;
+constexpr int kMaxCoarse = 128;
+
+// The preconditioner Auto stands for on a block owning the cells of box `owned` (others: themselves).
+Preconditioner resolve_preconditioner(Preconditioner p, const CellBox &owned);
+
+class PressurePcg {
+ public:
+  // For the owned rows of block b with the (resolved) preconditioner kind and up to `deflation` coarse
+  // vectors per rank (0: none; none either on one rank with the exact Cholesky preconditioner).
+  // Collective: the ranks number their coarse vectors together.
+  PressurePcg(const Block &b, std::shared_ptr<HaloExchange> halo, Preconditioner kind, int deflation);
+  ~PressurePcg();
+  PressurePcg(const PressurePcg &) = delete;
+  PressurePcg &operator=(const PressurePcg &) = delete;
+
+  // Owned row (index into the block's owned cells) of ext cell c: its own, or that of the owned cell it is
+  // a periodic image of; -1 for a cell owned by another rank.
+  int row_of(std::size_t c) const;
+
+  // Assembly of the matrix, row by row in increasing order: the off-diagonal couplings of a row, then its
+  // diagonal. A coupling of `row` to ext cell c (not the row's own cell) adds -coef at (row, row_of(c)), or
+  // to the product with the ghost value of c when another rank owns it.
+  void begin_assembly();
+  void add_coupling(int row, std::size_t c, double coef);
+  void set_diagonal(int row, double diag);
+  // Factorise the preconditioner and the coarse matrix of the assembled matrix (collective).
+  void factorize();
+
+  struct Result {
+    int iterations = 0;
+    double residual = 0.0;  // final relative residual ||b - A x|| / ||b||
+    bool converged = true;
+  };
+  // Solve A x = b to the relative residual tol in at most maxiter iterations, warm-started from x
+  // (collective). b and x are fields on the block's ext box; their owned cells are read, those of x
+  // written (x = 0 for b = 0). Throws std::runtime_error if the solution is not finite.
+  Result solve(const std::vector<double> &b, std::vector<double> &x, double tol, int maxiter);
+
+ private:
+  struct State;
+  std::unique_ptr<State> st_;
+};
+
+}  // namespace fluidbed::fluid
