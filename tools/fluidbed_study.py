@@ -279,3 +279,92 @@ def make_logger(tag):
     def log(msg):
         print("[%s] %s" % (tag, msg), flush=True)
     return log
+
+
+# ---- carrying unfinished runs across machines ---------------------------------------------------------------
+# A study outlives one session, and a session's machine may be new: output/ (git-ignored) is then gone. The
+# carry directory (committed, examples/<study>/carry/<mode>/) keeps what an unfinished study needs to resume:
+# the newest checkpoint of every unfinished run with its text files, the newest checkpoint of an unfinished
+# pour, and the poured beds the unfinished runs start from. Restart files are stored gzip-compressed.
+CARRY_RUN_FILES = ("run.series.txt", "run.orient.txt", "run.profile.txt", "wall.txt")
+
+
+def _gz_copy(src, dst):
+    import gzip
+    os.makedirs(os.path.dirname(dst), exist_ok=True)
+    with open(src, "rb") as fi, gzip.open(dst + ".gz", "wb", compresslevel=6) as fo:
+        shutil.copyfileobj(fi, fo)
+
+
+def carry_save(out, carry, run_glob="AR*", run_files=CARRY_RUN_FILES, pour_glob="pour.*.check.*.restart",
+               bed_glob="packed.*.restart", bed_needed=None):
+    """Write out/'s unfinished state to carry/ (replacing what carry/ held). bed_needed(run_dir) names the
+    poured bed a run starts from (None: carry every poured bed). Returns the list of files written."""
+    if os.path.isdir(carry):
+        shutil.rmtree(carry)
+    written, beds = [], set()
+    for d in sorted(glob.glob(os.path.join(out, run_glob))):
+        if not os.path.isdir(d) or os.path.exists(os.path.join(d, "DONE")):
+            continue
+        ck = latest_checkpoint(d)
+        sub = os.path.join(carry, os.path.basename(d))
+        if ck:
+            _gz_copy(ck, os.path.join(sub, os.path.basename(ck)))
+            written.append(os.path.join(sub, os.path.basename(ck)) + ".gz")
+        for f in run_files:
+            p = os.path.join(d, f)
+            if os.path.exists(p):
+                os.makedirs(sub, exist_ok=True)
+                shutil.copy2(p, sub)
+                written.append(os.path.join(sub, f))
+        if bed_needed and not ck:
+            beds.add(bed_needed(d))
+    poured = {os.path.basename(p) for p in glob.glob(os.path.join(out, bed_glob))}
+    pours = [p for p in glob.glob(os.path.join(out, pour_glob)) if os.path.getsize(p) > 0]
+    by_stem = {}
+    for p in pours:  # the newest checkpoint of each pour that has not finished
+        stem = os.path.basename(p).split(".check.")[0]
+        if any(b.startswith(stem.replace("pour.", "packed.")) for b in poured):
+            continue
+        if stem not in by_stem or os.path.getmtime(p) > os.path.getmtime(by_stem[stem]):
+            by_stem[stem] = p
+    for p in by_stem.values():
+        _gz_copy(p, os.path.join(carry, os.path.basename(p)))
+        written.append(os.path.join(carry, os.path.basename(p)) + ".gz")
+    for p in glob.glob(os.path.join(out, bed_glob)):
+        if bed_needed is None or os.path.basename(p) in beds:
+            _gz_copy(p, os.path.join(carry, os.path.basename(p)))
+            written.append(os.path.join(carry, os.path.basename(p)) + ".gz")
+    for p in glob.glob(os.path.join(out, "log.pour.*")):  # the pour logs go with the pours and beds
+        if os.path.isdir(carry):
+            shutil.copy2(p, carry)
+    return written
+
+
+def carry_restore(carry, out, log=print):
+    """Copy carry/ into out/ where out/ lacks the file (restart files gunzipped); a run already finished
+    in out/ (DONE) is left alone. Returns the number of files restored."""
+    import gzip
+    n = 0
+    if not os.path.isdir(carry):
+        return 0
+    for root, _, files in os.walk(carry):
+        rel = os.path.relpath(root, carry)
+        dst_dir = os.path.normpath(os.path.join(out, rel))
+        if rel != "." and os.path.exists(os.path.join(dst_dir, "DONE")):
+            continue
+        for f in files:
+            src = os.path.join(root, f)
+            dst = os.path.join(dst_dir, f[:-3] if f.endswith(".gz") else f)
+            if os.path.exists(dst):
+                continue
+            os.makedirs(dst_dir, exist_ok=True)
+            if f.endswith(".gz"):
+                with gzip.open(src, "rb") as fi, open(dst, "wb") as fo:
+                    shutil.copyfileobj(fi, fo)
+            else:
+                shutil.copy2(src, dst)
+            n += 1
+    if n:
+        log("restored %d files of unfinished runs from %s" % (n, carry))
+    return n

@@ -106,17 +106,24 @@ def log(msg):
 
 
 def pour(args, ar):
+    """The poured bed of (ar, N): made by in.pour, resumed from its newest checkpoint when a pour was cut
+    short (a long prolate's pour is ~7 s of fall)."""
     out = args.out
     f = packed(out, ar, args.npart)
     if os.path.exists(f):
         return f
-    log("AR %s: pouring %d particles (in.pour)" % (ar_label(ar), args.npart))
+    stem = "pour.AR%s.N%d.check" % (ar_label(ar), args.npart)
+    cks = [p for p in glob.glob(os.path.join(out, stem + ".*.restart")) if os.path.getsize(p) > 0]
+    ck = max(cks, key=os.path.getmtime) if cks else None
+    nseg = len(glob.glob(os.path.join(out, "log.pour.AR%s.N%d*" % (ar_label(ar), args.npart))))
+    logname = "log.pour.AR%s.N%d" % (ar_label(ar), args.npart) + (".part%d" % (nseg + 1) if ck and nseg else "")
+    log("AR %s: pouring %d particles (in.pour)%s" % (ar_label(ar), args.npart, " from checkpoint " + ck if ck else ""))
     t0 = time.time()
     cmd = fs.lmp_cmd(args.lmp, args.np) + ["-in", os.path.join(here, "in.pour"), "-var", "AR", ar_label(ar), "-var", "npart",
                                      str(args.npart), "-var", "potdir", os.path.join(repo, "potentials"), "-var",
-                                     "outdir", out, "-var", "dtdem", str(args.dt), "-log",
-                                     os.path.join(out, "log.pour.AR%s.N%d" % (ar_label(ar), args.npart))]
-    with open(os.path.join(out, "screen.pour.AR%s" % ar_label(ar)), "w") as so:
+                                     "outdir", out, "-var", "dtdem", str(args.dt), "-var", "resume", ck or "none",
+                                     "-log", os.path.join(out, logname)]
+    with open(os.path.join(out, "screen.pour.AR%s" % ar_label(ar)), "a") as so:
         subprocess.run(cmd, check=True, cwd=out, stdout=so, stderr=subprocess.STDOUT)
     log("AR %s: poured in %.0f s" % (ar_label(ar), time.time() - t0))
     return f
@@ -138,7 +145,7 @@ def fluidize(args, ar, u0):
             return d
         log("%s: not steady by the current criterion at t = %.2f s: continuing" % (run_label(ar, u0), t))
         os.remove(done)
-    if fs.budget_used(args.budget):  # (a pour cannot be resumed: not started past the budget)
+    if fs.budget_used(args.budget):
         log("%s: wall-time budget reached, stopping (resume by running again)" % run_label(ar, u0))
         return None
     start = pour(args, ar)
@@ -488,6 +495,10 @@ def main():
     ap.add_argument("--no-publish", action="store_true", help="do not copy CSV/plots/series to results/")
     ap.add_argument("--estimate", action="store_true")
     ap.add_argument("--ci", action="store_true")
+    ap.add_argument("--save-carry", action="store_true", help="write the unfinished runs' newest checkpoints, their "
+                    "series and the poured beds they start from to carry/<mode>/ (committed) and stop: the next "
+                    "session, on any machine, resumes from there")
+    ap.add_argument("--no-carry", action="store_true", help="do not restore carry/<mode>/ into the output directory")
     args = ap.parse_args()
     args.ars = [float(a) for a in args.ar.split(",")]
     args.u0s = [float(u) for u in args.u0.split(",")]
@@ -500,6 +511,13 @@ def main():
     args.out = os.path.abspath(args.out or os.path.join(here, "output", "full" if args.npart == P["N"] else
                                                         "N%d" % args.npart))
     os.makedirs(args.out, exist_ok=True)
+    carry = os.path.join(here, "carry", os.path.basename(args.out))
+    if args.save_carry:
+        files = fs.carry_save(args.out, carry)  # every poured bed: runs not started yet start from them
+        log("carried %d files to %s (%.1f MB)" % (len(files), carry, sum(os.path.getsize(f) for f in files) / 1e6))
+        return
+    if not args.no_carry and not args.ci:
+        fs.carry_restore(carry, args.out, log)
     if args.estimate:
         estimate(args)
         return

@@ -32,7 +32,7 @@ namespace geo = fluidbed::geometry;
 static constexpr double RAD2DEG = 57.295779513082320876798;
 
 ComputeFluidbedShape::ComputeFluidbedShape(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), nmax(0), avec_ellipsoid(nullptr)
+    Compute(lmp, narg, arg), nmax(0), shapes(lmp, "Compute fluidbed/shape")
 {
   peratom_flag = 1;
   size_peratom_cols = NCOLS;
@@ -71,9 +71,7 @@ ComputeFluidbedShape::~ComputeFluidbedShape()
 
 void ComputeFluidbedShape::init()
 {
-  avec_ellipsoid = dynamic_cast<AtomVecEllipsoid *>(atom->style_match("ellipsoid"));
-  if (!avec_ellipsoid && !atom->radius_flag)
-    error->all(FLERR, "Compute fluidbed/shape requires atom style ellipsoid or sphere (or a hybrid of them)");
+  shapes.require_sizes();
 }
 
 void ComputeFluidbedShape::compute_peratom()
@@ -88,8 +86,6 @@ void ComputeFluidbedShape::compute_peratom()
 
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
-  const int *ellipsoid = avec_ellipsoid ? atom->ellipsoid : nullptr;
-  const double *radius = atom->radius_flag ? atom->radius : nullptr;
   const geo::Vec3 dir{axis[0], axis[1], axis[2]};
   FluidbedRankError fail;
 
@@ -99,16 +95,8 @@ void ComputeFluidbedShape::compute_peratom()
     if (!(mask[i] & groupbit)) continue;
 
     geo::Ellipsoid e;
-    geo::Quat q{1.0, 0.0, 0.0, 0.0};
-    if (ellipsoid && ellipsoid[i] >= 0) {
-      const AtomVecEllipsoid::Bonus &b = avec_ellipsoid->bonus[ellipsoid[i]];
-      e.semi = {b.shape[0], b.shape[1], b.shape[2]};
-      q = {b.quat[0], b.quat[1], b.quat[2], b.quat[3]};
-    } else if (radius && radius[i] > 0.0) {
-      e.semi = {radius[i], radius[i], radius[i]};
-    } else {
-      continue;  // point particle: all columns 0
-    }
+    geo::Quat q;
+    if (!shapes.shape(i, e, q)) continue;  // point particle: all columns 0
 
     const geo::ShapeInvariants &inv = cache.get(e);
     const geo::Vec3 n_body = geo::lab_to_body(q, dir);

@@ -14,6 +14,8 @@ ComputeStyle(fluidbed/shape,ComputeFluidbedShape);
 
 #include "compute.h"
 
+#include "fluidbed_particle_geometry.h"
+
 #include "geometry/ellipsoid.h"
 
 namespace LAMMPS_NS {
@@ -31,7 +33,7 @@ class ComputeFluidbedShape : public Compute {
  private:
   int nmax;
   double axis[3];  // unit lab direction that theta and the projected area refer to
-  class AtomVecEllipsoid *avec_ellipsoid;
+  FluidbedParticleGeometry shapes;  // the package's one reader of the particle sizes
   fluidbed::geometry::ShapeInvariantsCache cache;  // per distinct shape: d_v, AR, sphericity, V
 };
 

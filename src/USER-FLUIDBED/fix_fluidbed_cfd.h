@@ -152,6 +152,8 @@ class FixFluidbedCFD : public Fix {
   int warned_cells = 0;  // the mapping line / centre-divided warning was printed
   bool sigma_auto = false;  // mapping kernel auto: sigma from the grid (fl::auto_kernel_sigma)
   void check_memory(const std::array<int, 3> &n);
+  // the arguments nx ny nz and the keywords (fix_fluidbed_cfd_keywords.cpp)
+  void parse_keywords(int narg, char **arg, std::array<int, 3> &n, std::array<double, 3> &lo, std::array<double, 3> &hi);
   void check_box_fixed();
   void check_cell_size();
   std::vector<std::pair<std::string, double>> restart_definition() const;  // core/fluid/restart_layout.h

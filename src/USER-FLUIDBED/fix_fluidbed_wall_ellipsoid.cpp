@@ -16,7 +16,7 @@
 #include "neighbor.h"
 #include "update.h"
 
-#include "fluidbed_ellipsoid_atoms.h"
+#include "fluidbed_particle_geometry.h"
 
 #include "contact/model_options.h"
 
@@ -36,7 +36,7 @@ static const char *const STYLE = "fix fluidbed/wall/ellipsoid";
 ------------------------------------------------------------------------- */
 
 FixFluidbedWallEllipsoid::FixFluidbedWallEllipsoid(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), avec(nullptr), sphere_style(false), nvalues(0), history(nullptr), wallforce(nullptr), force_reduced(0),
+    Fix(lmp, narg, arg), avec(nullptr), shapes(lmp, STYLE), sphere_style(false), nvalues(0), history(nullptr), wallforce(nullptr), force_reduced(0),
     max_bound(0.0), bound_build(-1)
 {
   ct::ModelOptions options;
@@ -131,6 +131,7 @@ int FixFluidbedWallEllipsoid::setmask()
 
 void FixFluidbedWallEllipsoid::init()
 {
+  shapes.refresh();
   avec = fluidbed_atoms::ellipsoid_style(atom);
   sphere_style = avec == nullptr;
   if (sphere_style && !fluidbed_atoms::sphere_style_usable(atom))
@@ -154,18 +155,13 @@ void FixFluidbedWallEllipsoid::setup(int vflag)
 
 void FixFluidbedWallEllipsoid::update_max_bound()
 {
-  int *ellipsoid = atom->ellipsoid;
   int *mask = atom->mask;
   double bound = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    if (sphere_style) {
-      bound = MAX(bound, atom->radius[i]);
-      continue;
-    }
-    if (ellipsoid[i] < 0) error->one(FLERR, "{}: atom {} has no ellipsoid shape", STYLE, atom->tag[i]);
-    const double *s = avec->bonus[ellipsoid[i]].shape;
-    bound = MAX(bound, MAX(s[0], MAX(s[1], s[2])));
+    if (!sphere_style && atom->ellipsoid[i] < 0)
+      error->one(FLERR, "{}: atom {} has no ellipsoid shape", STYLE, atom->tag[i]);
+    bound = MAX(bound, shapes.bounding_radius(i));
   }
   max_bound = bound;
   bound_build = neighbor->ncalls;
@@ -192,69 +188,74 @@ void FixFluidbedWallEllipsoid::post_force(int /*vflag*/)
   for (int i = 0; i < nlocal; i++) wallforce[i][0] = wallforce[i][1] = wallforce[i][2] = 0.0;
   if (bound_build != neighbor->ncalls) update_max_bound();
   const int nwalls = static_cast<int>(walls.size());
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    // cheap test first: farther than the largest semi-axis of all atoms from every wall
-    int near = 0;
-    for (int w = 0; w < nwalls; w++) {
-      double *h = &history[i][ct::kTangentialHistorySize * w];
-      if (walls[w].inward * (x[i][walls[w].axis] - walls[w].coord) >= max_bound) {
-        if (h[0] != 0.0 || h[1] != 0.0 || h[2] != 0.0) h[0] = h[1] = h[2] = 0.0;
-      } else {
-        near = 1;
+  // the tangential sub-model is a compile-time policy of the loop, picked here once
+  ct::with_tangential(model.options().tangential, [&](auto tangential) {
+    using T = decltype(tangential);
+    (void) tangential;
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      // cheap test first: farther than the largest semi-axis of all atoms from every wall
+      int near = 0;
+      for (int w = 0; w < nwalls; w++) {
+        double *h = &history[i][ct::kTangentialHistorySize * w];
+        if (walls[w].inward * (x[i][walls[w].axis] - walls[w].coord) >= max_bound) {
+          if (h[0] != 0.0 || h[1] != 0.0 || h[2] != 0.0) h[0] = h[1] = h[2] = 0.0;
+        } else {
+          near = 1;
+        }
       }
-    }
-    if (!near) continue;
-    const AtomVecEllipsoid::Bonus *b = nullptr;
-    ct::EllipsoidPose pose;
-    bool omega_known = false;
-    double omega[3] = {0.0, 0.0, 0.0};
-    if (sphere_style) {
-      const double r = atom->radius[i];
-      pose = ct::EllipsoidPose{{x[i][0], x[i][1], x[i][2]}, {r, r, r}, {1.0, 0.0, 0.0, 0.0}};
-      for (int k = 0; k < 3; k++) omega[k] = atom->omega[i][k];
-      omega_known = true;
-    } else {
-      if (ellipsoid[i] < 0) error->one(FLERR, "{}: atom {} has no ellipsoid shape", STYLE, atom->tag[i]);
-      b = &avec->bonus[ellipsoid[i]];
-      pose = fluidbed_atoms::pose(*b, x[i]);
-    }
-    const double bound = MAX(pose.semi[0], MAX(pose.semi[1], pose.semi[2]));
-    for (int w = 0; w < nwalls; w++) {
-      double *h = &history[i][ct::kTangentialHistorySize * w];
-      if (walls[w].inward * (x[i][walls[w].axis] - walls[w].coord) >= bound) {  // bounding sphere clear
-        h[0] = h[1] = h[2] = 0.0;
-        continue;
-      }
-      ct::Vec3 point{0.0, 0.0, 0.0}, normal{0.0, 0.0, 0.0};
-      point[walls[w].axis] = walls[w].coord;
-      normal[walls[w].axis] = walls[w].inward;
-      const ct::ContactGeometry g = detector.detect_plane(pose, point, normal);
-      if (!g.touching) {
-        h[0] = h[1] = h[2] = 0.0;
-        continue;
-      }
-      if (!omega_known) {
-        fluidbed_atoms::angular_velocity(*b, rmass[i], angmom[i], omega);
+      if (!near) continue;
+      const AtomVecEllipsoid::Bonus *b = nullptr;
+      ct::EllipsoidPose pose;
+      bool omega_known = false;
+      double omega[3] = {0.0, 0.0, 0.0};
+      if (sphere_style) {
+        const double r = atom->radius[i];
+        pose = ct::EllipsoidPose{{x[i][0], x[i][1], x[i][2]}, {r, r, r}, {1.0, 0.0, 0.0, 0.0}};
+        for (int k = 0; k < 3; k++) omega[k] = atom->omega[i][k];
         omega_known = true;
+      } else {
+        if (ellipsoid[i] < 0) error->one(FLERR, "{}: atom {} has no ellipsoid shape", STYLE, atom->tag[i]);
+        b = &avec->bonus[ellipsoid[i]];
+        pose = fluidbed_atoms::pose(*b, x[i]);
       }
-      ct::ContactKinematics kin;
-      kin.wall = true;
-      kin.meff = rmass[i];
-      for (int k = 0; k < 3; k++) {
-        kin.x_i[k] = x[i][k];
-        kin.v_i[k] = v[i][k];
-        kin.omega_i[k] = omega[k];
-      }
-      const ct::ContactForces out = model.evaluate(g, kin, constants, dt, h, update_history);
-      for (int k = 0; k < 3; k++) {
-        f[i][k] += out.force_i[k];
-        wallforce[i][k] += out.force_i[k];
-        torque[i][k] += out.torque_i[k];
-        force_local[k] -= out.force_i[k];  // reaction on the wall
+      const double bound = MAX(pose.semi[0], MAX(pose.semi[1], pose.semi[2]));
+      for (int w = 0; w < nwalls; w++) {
+        double *h = &history[i][ct::kTangentialHistorySize * w];
+        if (walls[w].inward * (x[i][walls[w].axis] - walls[w].coord) >= bound) {  // bounding sphere clear
+          h[0] = h[1] = h[2] = 0.0;
+          continue;
+        }
+        ct::Vec3 point{0.0, 0.0, 0.0}, normal{0.0, 0.0, 0.0};
+        point[walls[w].axis] = walls[w].coord;
+        normal[walls[w].axis] = walls[w].inward;
+        const ct::ContactGeometry g = detector.detect_plane(pose, point, normal);
+        if (!g.touching) {
+          h[0] = h[1] = h[2] = 0.0;
+          continue;
+        }
+        if (!omega_known) {
+          fluidbed_atoms::angular_velocity(*b, rmass[i], angmom[i], omega);
+          omega_known = true;
+        }
+        ct::ContactKinematics kin;
+        kin.wall = true;
+        kin.meff = rmass[i];
+        for (int k = 0; k < 3; k++) {
+          kin.x_i[k] = x[i][k];
+          kin.v_i[k] = v[i][k];
+          kin.omega_i[k] = omega[k];
+        }
+        const ct::ContactForces out = model.evaluate_with<T>(g, kin, constants, dt, h, update_history);
+        for (int k = 0; k < 3; k++) {
+          f[i][k] += out.force_i[k];
+          wallforce[i][k] += out.force_i[k];
+          torque[i][k] += out.torque_i[k];
+          force_local[k] -= out.force_i[k];  // reaction on the wall
+        }
       }
     }
-  }
+  });
 }
 
 /* ---------------------------------------------------------------------- */

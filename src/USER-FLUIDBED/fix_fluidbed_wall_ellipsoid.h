@@ -15,6 +15,8 @@ FixStyle(fluidbed/wall/ellipsoid,FixFluidbedWallEllipsoid);
 
 #include "fix.h"
 
+#include "fluidbed_particle_geometry.h"
+
 #include "contact/ellipsoid_contact.h"
 #include "contact/hertz_mindlin.h"
 
@@ -55,6 +57,7 @@ class FixFluidbedWallEllipsoid : public Fix {
   fluidbed::contact::HertzMindlinModel model;
   fluidbed::contact::EllipsoidContactDetector detector;
   class AtomVecEllipsoid *avec;
+  FluidbedParticleGeometry shapes;  // the package's one reader of the particle sizes
   bool sphere_style;  // atom_style sphere (radius, omega) instead of ellipsoid
 
   int nvalues;          // history values per atom: 3 per wall

@@ -25,8 +25,7 @@ FluidbedParticleGeometry::FluidbedParticleGeometry(LAMMPS *lmp, const std::strin
 
 void FluidbedParticleGeometry::find_style()
 {
-  auto *avec = dynamic_cast<AtomVecEllipsoid *>(atom->style_match("ellipsoid"));
-  avec_ellipsoid_ = (avec && atom->ellipsoid_flag) ? avec : nullptr;
+  avec_ellipsoid_ = fluidbed_atoms::ellipsoid_style(atom);
 }
 
 void FluidbedParticleGeometry::require_sizes(const char *purpose)
@@ -87,6 +86,31 @@ double FluidbedParticleGeometry::volume(int i) const
     return 0.0;
   }
   return geo::volume(e);
+}
+
+bool FluidbedParticleGeometry::shape(int i, geo::Ellipsoid &e, geo::Quat &q) const
+{
+  q = {1.0, 0.0, 0.0, 0.0};
+  if (avec_ellipsoid_ && atom->ellipsoid[i] >= 0) {
+    const AtomVecEllipsoid::Bonus &b = avec_ellipsoid_->bonus[atom->ellipsoid[i]];
+    e.semi = {b.shape[0], b.shape[1], b.shape[2]};
+    q = {b.quat[0], b.quat[1], b.quat[2], b.quat[3]};
+    return true;
+  }
+  if (atom->radius_flag && atom->radius[i] > 0.0) {
+    e.semi = {atom->radius[i], atom->radius[i], atom->radius[i]};
+    return true;
+  }
+  return false;
+}
+
+double FluidbedParticleGeometry::smallest_semi_axis(int i) const
+{
+  if (avec_ellipsoid_ && atom->ellipsoid[i] >= 0) {
+    const double *sh = avec_ellipsoid_->bonus[atom->ellipsoid[i]].shape;
+    return std::min(sh[0], std::min(sh[1], sh[2]));
+  }
+  return atom->radius_flag ? atom->radius[i] : 0.0;
 }
 
 double FluidbedParticleGeometry::bounding_radius(int i) const

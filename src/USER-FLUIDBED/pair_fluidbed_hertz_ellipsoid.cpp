@@ -28,7 +28,7 @@
 #include "neighbor.h"
 #include "update.h"
 
-#include "fluidbed_ellipsoid_atoms.h"
+#include "fluidbed_particle_geometry.h"
 #include "fluidbed_lammps_compat.h"
 
 #include "contact/model_options.h"
@@ -48,7 +48,7 @@ static const char *const STYLE = "pair fluidbed/hertz/ellipsoid";
 PairFluidbedHertzEllipsoid::PairFluidbedHertzEllipsoid(LAMMPS *lmp) :
     Pair(lmp), profile(false), advance(true), simd(true), legacy_restart(false), omega(nullptr), bounding(nullptr), prepared_index(nullptr), nmax_omega(0),
     x_reference(nullptr), q_reference(nullptr), motion(nullptr), reference_build(-1), reference_nall(-1),
-    skip_valid(false), fix_history(nullptr), avec(nullptr), sphere_style(false), image_history(nullptr),
+    skip_valid(false), fix_history(nullptr), avec(nullptr), shapes(lmp, STYLE), sphere_style(false), image_history(nullptr),
     history_stride(kHistorySize)
 {
   single_enable = 0;
@@ -204,6 +204,7 @@ void PairFluidbedHertzEllipsoid::coeff(int narg, char **arg)
 
 void PairFluidbedHertzEllipsoid::init_style()
 {
+  shapes.refresh();
   avec = fluidbed_atoms::ellipsoid_style(atom);
   sphere_style = avec == nullptr;
   if (sphere_style) {
@@ -221,20 +222,14 @@ void PairFluidbedHertzEllipsoid::init_style()
   // largest semi-axis per type: neighbour cutoff = bounding-sphere sum
   const int ntypes = atom->ntypes;
   std::vector<double> local(ntypes + 1, 0.0);
-  int *ellipsoid = atom->ellipsoid;
   int *type = atom->type;
   int bad = 0;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (sphere_style) {
-      local[type[i]] = MAX(local[type[i]], atom->radius[i]);
-      continue;
-    }
-    if (ellipsoid[i] < 0) {
+    if (!sphere_style && atom->ellipsoid[i] < 0) {
       bad = 1;
       continue;
     }
-    const double *s = avec->bonus[ellipsoid[i]].shape;
-    local[type[i]] = MAX(local[type[i]], MAX(s[0], MAX(s[1], s[2])));
+    local[type[i]] = MAX(local[type[i]], shapes.bounding_radius(i));
   }
   int anybad = 0;
   MPI_Allreduce(&bad, &anybad, 1, MPI_INT, MPI_MAX, world);
@@ -302,16 +297,8 @@ void PairFluidbedHertzEllipsoid::setup()
   double tmin = 1e300;
   const int *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++) {
-    double rmin, volume;
-    if (sphere_style) {
-      rmin = atom->radius[i];
-      volume = 4.0 / 3.0 * MathConst::MY_PI * rmin * rmin * rmin;
-    } else {
-      if (atom->ellipsoid[i] < 0) continue;
-      const double *sh = avec->bonus[atom->ellipsoid[i]].shape;
-      rmin = MIN(sh[0], MIN(sh[1], sh[2]));
-      volume = 4.0 / 3.0 * MathConst::MY_PI * sh[0] * sh[1] * sh[2];
-    }
+    if (!sphere_style && atom->ellipsoid[i] < 0) continue;
+    const double rmin = shapes.smallest_semi_axis(i), volume = shapes.volume(i);
     if (!(rmin > 0.0) || !(volume > 0.0) || !atom->rmass) continue;
     const ct::InteractionCoefficients &c = coeff_of(type[i], type[i]);
     if (!(c.youngs_modulus > 0.0)) continue;
@@ -331,13 +318,7 @@ void PairFluidbedHertzEllipsoid::check_bounding_radii()
 {
   const int *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++) {
-    double r = 0.0;
-    if (sphere_style) {
-      r = atom->radius[i];
-    } else if (atom->ellipsoid[i] >= 0) {
-      const double *sh = avec->bonus[atom->ellipsoid[i]].shape;
-      r = MAX(sh[0], MAX(sh[1], sh[2]));
-    }
+    const double r = shapes.bounding_radius(i);
     if (r > max_bounding_radius[type[i]] * (1.0 + 1e-12))
       error->one(FLERR, "{}: atom {} of type {} has a bounding radius {} larger than the largest of its type at the "
                  "start of the run ({}), which sets the neighbour cutoff: insert particles no larger than those "

@@ -15,6 +15,8 @@ PairStyle(fluidbed/hertz/ellipsoid,PairFluidbedHertzEllipsoid);
 
 #include "pair.h"
 
+#include "fluidbed_particle_geometry.h"
+
 #include "contact/ellipsoid_contact.h"
 #include "contact/hertz_mindlin.h"
 
@@ -88,6 +90,7 @@ class PairFluidbedHertzEllipsoid : public Pair {
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
   class AtomVecEllipsoid *avec;
+  FluidbedParticleGeometry shapes;  // the package's one reader of the particle sizes
   bool sphere_style;  // atom_style sphere (radius, omega): every atom a sphere
   // a periodic box shorter than twice the contact range: the history fix is a FixFluidbedNeighHistory
   // (else nullptr) and the history of each contact also holds its separation vector (3 values after
@@ -100,8 +103,9 @@ class PairFluidbedHertzEllipsoid : public Pair {
   fluidbed::contact::InteractionCoefficients &coeff_of(int i, int j);
   void update_per_atom_kinematics();
   // the force computation: pair_fluidbed_hertz_ellipsoid_compute.cpp
-  template <bool PROFILE> void compute_pairs();
-  template <bool PROFILE, int W> void compute_sphere_pairs();
+  // Tangential: the tangential sub-model (core/contact/tangential_*.h), chosen once per compute()
+  template <bool PROFILE, class Tangential> void compute_pairs();
+  template <bool PROFILE, int W, class Tangential> void compute_sphere_pairs();
   void apply_contact(double **f, double **torque, int i, int j, const fluidbed::contact::Vec3 &force_i,
                      const fluidbed::contact::Vec3 &torque_i, const fluidbed::contact::Vec3 &torque_j,
                      double delx, double dely, double delz);

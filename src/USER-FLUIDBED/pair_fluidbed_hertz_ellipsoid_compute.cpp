@@ -21,7 +21,7 @@
 #include "neighbor.h"
 #include "update.h"
 
-#include "fluidbed_ellipsoid_atoms.h"
+#include "fluidbed_particle_geometry.h"
 
 #include "contact/ellipsoid_contact_batch.h"
 #include "contact/sphere_pair.h"
@@ -29,6 +29,7 @@
 #include "contact/sphere_pair_sse2.h"
 
 #include <chrono>
+#include <type_traits>
 #include <cmath>
 
 using namespace LAMMPS_NS;
@@ -114,20 +115,25 @@ void PairFluidbedHertzEllipsoid::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (neighbor->ago == 0) check_bounding_radii();
-  if (sphere_style) {  // radius and omega of the atoms are used as they are
-    if (profile)
-      compute_sphere_pairs<true, 2>();
-    else if (simd && ct::sphere_pairs_avx2_supported())
-      compute_sphere_pairs<false, 4>();
-    else
-      compute_sphere_pairs<false, 2>();
-  } else {
-    update_per_atom_kinematics();
-    if (profile)
-      compute_pairs<true>();
-    else
-      compute_pairs<false>();
-  }
+  // the tangential sub-model is a compile-time policy of the loops, picked here once
+  ct::with_tangential(model.options().tangential, [&](auto tangential) {
+    using T = decltype(tangential);
+    (void) tangential;
+    if (sphere_style) {  // radius and omega of the atoms are used as they are
+      if (profile)
+        compute_sphere_pairs<true, 2, T>();
+      else if (simd && ct::sphere_pairs_avx2_supported())
+        compute_sphere_pairs<false, 4, T>();
+      else
+        compute_sphere_pairs<false, 2, T>();
+    } else {
+      update_per_atom_kinematics();
+      if (profile)
+        compute_pairs<true, T>();
+      else
+        compute_pairs<false, T>();
+    }
+  });
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
@@ -137,7 +143,7 @@ void PairFluidbedHertzEllipsoid::compute(int eflag, int vflag)
    force model (the closed-form geometry is part of it)
 ------------------------------------------------------------------------- */
 
-template <bool PROFILE, int W> void PairFluidbedHertzEllipsoid::compute_sphere_pairs()
+template <bool PROFILE, int W, class Tangential> void PairFluidbedHertzEllipsoid::compute_sphere_pairs()
 {
   const bool update_history = update->setupflag == 0;
   const double dt = update->dt;
@@ -173,7 +179,7 @@ template <bool PROFILE, int W> void PairFluidbedHertzEllipsoid::compute_sphere_p
     if (PROFILE) t0 = Clock::now();
     const double m_i = rmass[i], m_j = rmass[j];
     ct::SpherePairForces sf;
-    const bool touching = ct::evaluate_sphere_pair(
+    const bool touching = ct::evaluate_sphere_pair<Tangential>(
         {-delx, -dely, -delz}, rsq, radius[i], radius[j], v[i], v[j], om[i], om[j],
         m_i * m_j / (m_i + m_j), constants[type[i] * ntypes1 + type[j]], opts, dt, history,
         update_history, sf);
@@ -193,7 +199,7 @@ template <bool PROFILE, int W> void PairFluidbedHertzEllipsoid::compute_sphere_p
   // queued across atoms i and applied in loop order; a batch that it does not cover (a pair
   // without friction or exactly touching) runs through the scalar kernel
   const bool batched = !PROFILE && (simd || W == 2) && update_history &&
-                       opts.tangential == ct::TangentialModel::Langston &&
+                       std::is_same<Tangential, ct::LangstonTangential>::value &&
                        opts.lever == ct::LeverConvention::ContactPoint;
   ct::SpherePairLanes<W> batch;
   int queued = 0, queued_i[W], queued_j[W], queued_jj[W];
@@ -291,7 +297,7 @@ template <bool PROFILE, int W> void PairFluidbedHertzEllipsoid::compute_sphere_p
    the pair loop of atom_style ellipsoid; PROFILE adds the timers around detection and force model
 ------------------------------------------------------------------------- */
 
-template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
+template <bool PROFILE, class Tangential> void PairFluidbedHertzEllipsoid::compute_pairs()
 {
   const bool update_history = update->setupflag == 0;
   const double dt = update->dt;
@@ -374,7 +380,7 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
     kin.meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
     Clock::time_point t1;
     if (PROFILE) t1 = Clock::now();
-    const ct::ContactForces out = ct::evaluate_contact(geo, kin, constants[type[i] * ntypes1 + type[j]], opts,
+    const ct::ContactForces out = ct::evaluate_contact<Tangential>(geo, kin, constants[type[i] * ntypes1 + type[j]], opts,
                                                        dt, history, update_history);
     if (PROFILE) weighted[OUT_MODEL_TIME] += seconds(t1, Clock::now());
     for (int k = 0; k < 3; k++) history[3 + k] = geo.normal[k];
@@ -486,7 +492,7 @@ template <bool PROFILE> void PairFluidbedHertzEllipsoid::compute_pairs()
         ct::SpherePairForces sf;
         if (touch[jj] == 0) history[0] = history[1] = history[2] = 0.0;  // a new contact
         const double mass_i = rmass[i], mass_j = rmass[j];
-        const bool touching = ct::evaluate_sphere_pair(
+        const bool touching = ct::evaluate_sphere_pair<Tangential>(
             {-delx, -dely, -delz}, rsq, bound_i, bounding[j], v[i], v[j], omega[i], omega[j],
             mass_i * mass_j / (mass_i + mass_j), constants_i[type[j]], opts, dt, history,
             update_history, sf);

@@ -15,6 +15,7 @@
 //    advancement of pairs apart against the exact overlap after random rigid motions.
 #include "contact/ellipsoid_contact.h"
 #include "contact/hertz_mindlin.h"
+#include "contact_formula_reference.h"
 #include "contact/sphere_pair.h"
 #include "contact/sphere_pair_avx2.h"
 #include "contact/sphere_pair_sse2.h"
@@ -28,6 +29,7 @@
 #include <random>
 
 namespace ct = fluidbed::contact;
+namespace ref = fluidbed_test::contact_ref;
 using fluidbed_test::random_quat;
 using fluidbed_test::random_unit;
 
@@ -394,24 +396,24 @@ TEST(ContactFastPaths, KernelMatchesSubModels) {
     ct::Vec3 ut;
     for (int k = 0; k < 3; ++k) ut[k] = u[k] - un * g.normal[k];
     const double estar = ct::effective_modulus(c.coeff.youngs_modulus, c.coeff.poisson_ratio);
-    const double fcn = ct::hertz_normal_force(estar, g.contact_radius, g.overlap);
-    const double eta_n = ct::normal_damping_coefficient(c.coeff.normal_damping, 8.0, c.kin.meff,
+    const double fcn = ref::hertz_normal_force(estar, g.contact_radius, g.overlap);
+    const double eta_n = ref::normal_damping_coefficient(c.coeff.normal_damping, 8.0, c.kin.meff,
                                                         estar, g.contact_radius, g.overlap);
-    const double dtmax = ct::langston_max_tangential_displacement(c.coeff.friction,
+    const double dtmax = ref::langston_max_tangential_displacement(c.coeff.friction,
                                                                   c.coeff.poisson_ratio, g.overlap);
     const double hm = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
     ct::Vec3 ft;
     if (hm >= dtmax) {
       for (int k = 0; k < 3; ++k) ft[k] = -c.coeff.friction * fcn * h[k] / hm;
     } else {
-      const double fet = ct::langston_tangential_elastic_force(c.coeff.friction, fcn, hm, dtmax);
-      const double eta_t = ct::langston_tangential_damping_coefficient(
+      const double fet = ref::langston_tangential_elastic_force(c.coeff.friction, fcn, hm, dtmax);
+      const double eta_t = ref::langston_tangential_damping_coefficient(
           c.coeff.tangential_damping, c.coeff.friction, c.kin.meff, fcn, hm, dtmax);
       for (int k = 0; k < 3; ++k) ft[k] = -fet * h[k] / hm - eta_t * ut[k];
     }
     ct::Vec3 force;
     for (int k = 0; k < 3; ++k) force[k] = -(fcn + eta_n * un) * g.normal[k] + ft[k];
-    const ct::Vec3 roll = ct::rolling_friction_torque(c.coeff.rolling_friction, fcn,
+    const ct::Vec3 roll = ref::rolling_friction_torque(c.coeff.rolling_friction, fcn,
                                                       sub(c.kin.omega_i, c.kin.omega_j));
     const ct::Vec3 ti0 = cross(li, force);
     const ct::Vec3 tj0 = cross(lj, ct::Vec3{-force[0], -force[1], -force[2]});

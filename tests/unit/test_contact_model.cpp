@@ -5,12 +5,14 @@
 // against the closed-form lateral offset of its lowest point.
 #include "contact/ellipsoid_contact.h"
 #include "contact/hertz_mindlin.h"
+#include "contact_formula_reference.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 namespace ct = fluidbed::contact;
+namespace ref = fluidbed_test::contact_ref;
 
 namespace {
 
@@ -101,15 +103,15 @@ TEST(ContactModel, HertzAndDampingHandValues)
   // E* = 1e7 / (2 * 0.91) = 5494505.4945...; F = 4/3 E* sqrt(R*) delta^1.5
   const double estar = ct::effective_modulus(1.0e7, 0.3);
   EXPECT_NEAR(estar, 5494505.494505494, 1e-6);
-  const double f = ct::hertz_normal_force(estar, 5e-4, 1e-5);
+  const double f = ref::hertz_normal_force(estar, 5e-4, 1e-5);
   EXPECT_NEAR(f, 4.0 / 3.0 * 5494505.494505494 * std::sqrt(5e-4) * std::pow(1e-5, 1.5), 1e-12);
   // eta_n = c_n sqrt(8 m E* sqrt(R* delta)), m = 2e-6, c_n = 0.3
-  const double eta = ct::normal_damping_coefficient(0.3, 8.0, 2e-6, estar, 5e-4, 1e-5);
+  const double eta = ref::normal_damping_coefficient(0.3, 8.0, 2e-6, estar, 5e-4, 1e-5);
   EXPECT_NEAR(eta, 0.3 * std::sqrt(8 * 2e-6 * 5494505.494505494 * std::sqrt(5e-9)), 1e-15);
-  EXPECT_NEAR(ct::normal_damping_coefficient(0.3, 6.0, 2e-6, estar, 5e-4, 1e-5) / eta,
+  EXPECT_NEAR(ref::normal_damping_coefficient(0.3, 6.0, 2e-6, estar, 5e-4, 1e-5) / eta,
               std::sqrt(6.0 / 8.0), 1e-14);
   // delta_t,max = mu_s (2 - nu) / (2 (1 - nu)) delta_n = 0.4 * 1.7 / 1.4 * 1e-5
-  EXPECT_NEAR(ct::langston_max_tangential_displacement(0.4, 0.3, 1e-5), 0.4 * 1.7 / 1.4 * 1e-5,
+  EXPECT_NEAR(ref::langston_max_tangential_displacement(0.4, 0.3, 1e-5), 0.4 * 1.7 / 1.4 * 1e-5,
               1e-20);
 }
 
@@ -120,16 +122,16 @@ TEST(ContactModel, LangstonTangentialConsistentWithMindlin)
 {
   const double e = 2.0e8, nu = 0.25, mu = 0.35, rstar = 1e-3, delta = 2e-6;
   const double estar = ct::effective_modulus(e, nu);
-  const double fcn = ct::hertz_normal_force(estar, rstar, delta);
-  const double dtmax = ct::langston_max_tangential_displacement(mu, nu, delta);
+  const double fcn = ref::hertz_normal_force(estar, rstar, delta);
+  const double dtmax = ref::langston_max_tangential_displacement(mu, nu, delta);
   const double h = 1e-6 * dtmax;
-  const double slope = ct::langston_tangential_elastic_force(mu, fcn, h, dtmax) / h;
-  const double kt = ct::mindlin_tangential_stiffness(ct::effective_shear_modulus(e, nu), rstar, delta);
+  const double slope = ref::langston_tangential_elastic_force(mu, fcn, h, dtmax) / h;
+  const double kt = ref::mindlin_tangential_stiffness(ct::effective_shear_modulus(e, nu), rstar, delta);
   EXPECT_NEAR(slope / kt, 1.0, 1e-5);
-  EXPECT_NEAR(ct::langston_tangential_elastic_force(mu, fcn, dtmax, dtmax), mu * fcn, 1e-15 * fcn);
-  EXPECT_NEAR(ct::langston_tangential_elastic_force(mu, fcn, 3 * dtmax, dtmax), mu * fcn,
+  EXPECT_NEAR(ref::langston_tangential_elastic_force(mu, fcn, dtmax, dtmax), mu * fcn, 1e-15 * fcn);
+  EXPECT_NEAR(ref::langston_tangential_elastic_force(mu, fcn, 3 * dtmax, dtmax), mu * fcn,
               1e-15 * fcn);
-  EXPECT_NEAR(ct::langston_tangential_damping_coefficient(0.2, mu, 1e-3, fcn, 0.0, dtmax),
+  EXPECT_NEAR(ref::langston_tangential_damping_coefficient(0.2, mu, 1e-3, fcn, 0.0, dtmax),
               0.2 * std::sqrt(6 * mu * 1e-3 * fcn / dtmax), 1e-12);
 }
 
@@ -226,11 +228,11 @@ TEST(ContactModel, CoulombLimitAndRollingFriction)
     }
   }
   // sticking lasts until delta_t = u dt n_steps reaches delta_t,max
-  const double dtmax = ct::langston_max_tangential_displacement(0.4, 0.3, 2e-6);
+  const double dtmax = ref::langston_max_tangential_displacement(0.4, 0.3, 2e-6);
   const double u_t = 1e-3 + 2.0 * (1e-3 - 1e-6);
   EXPECT_NEAR(steps_sticking, std::ceil(dtmax / (u_t * 1e-6)) - 1, 1.0);
   const double estar = ct::effective_modulus(c.youngs_modulus, c.poisson_ratio);
-  const double fcn = ct::hertz_normal_force(estar, 0.5e-3, 2e-6);
+  const double fcn = ref::hertz_normal_force(estar, 0.5e-3, 2e-6);
   EXPECT_TRUE(f.sliding);
   EXPECT_NEAR(f.force_i[1], -0.4 * fcn, 1e-12 * fcn);
   // rolling friction: -mu_r F_cn along omega_i - omega_j (here +z), plus R_c x f_t

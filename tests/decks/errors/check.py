@@ -40,7 +40,7 @@ CASES = [
     ("shape_axis_not_number", ELLIPSOIDS + "compute s all fluidbed/shape axis 1 abc 0\nrun 0\n",
      "Expected floating point parameter"),
     ("shape_wrong_atom_style", ATOMIC + "compute s all fluidbed/shape\nrun 0\n",
-     "requires atom style ellipsoid or sphere"),
+     "Compute fluidbed/shape requires atom style sphere or ellipsoid"),
     # fix fluidbed/cfd and fix fluidbed/drag
     ("cfd_zero_cells", SPHERES + "fix c all fluidbed/cfd 0 1 4 density 1000 viscosity 1e-3\nrun 0\n",
      "cell count x = 0 must be >= 1"),

@@ -1,7 +1,13 @@
 // Hertz-Mindlin contact forces of thesis Table 4-1 (with Tables 2-3 / 3-1 for the tangential
 // elastic force, whose "1 - (1 - ...)" is lost in the OCR of Table 4-1), as small sub-models
-// combined by one HertzMindlinModel that both pair fluidbed/hertz/ellipsoid and fix
-// fluidbed/wall/ellipsoid use. A wall is the same model with infinite radius and mass.
+// combined once, in evaluate_contact (ellipsoids and walls; through HertzMindlinModel for fix
+// fluidbed/wall/ellipsoid) and its sphere specialisation evaluate_sphere_pair (sphere_pair.h). A
+// wall is the same model with infinite radius and mass. The sub-models: normal Hertz force and
+// damping (normal_force below), the tangential laws as compile-time policies
+// (tangential_langston.h, tangential_mindlin.h: each declares its name, coefficients and history
+// size; the kernels are templates over it and a style picks one per force computation), rolling
+// friction (rolling_torque). Their formulas are written once in contact_formulas_body.h, which the
+// SIMD sphere kernels share.
 //
 // Symbols (thesis): E* = E / (2 (1 - nu^2)) (identical materials), R* from the contact geometry,
 // m_ij = m_i m_j / (m_i + m_j) (m_i for a wall), delta_n overlap, n common normal (i -> j).
@@ -28,228 +34,35 @@
 // contact point (radius - delta/2) and the wall torque the surface point (radius).
 #pragma once
 
-#include <array>
-#include <cmath>
-
-#include "contact/ellipsoid_contact.h"
+#include "contact/contact_model_types.h"
+#include "contact/tangential_langston.h"
+#include "contact/tangential_mindlin.h"
 
 namespace fluidbed {
 namespace contact {
 
-// Coefficients of one type pair (pair_coeff / fix arguments), thesis Table 4-1 symbols.
-struct InteractionCoefficients {
-  double youngs_modulus = 0.0;      // E
-  double poisson_ratio = 0.0;       // nu
-  double friction = 0.0;            // mu_s, sliding friction coefficient
-  double normal_damping = 0.0;      // c_n
-  double tangential_damping = 0.0;  // c_t
-  double rolling_friction = 0.0;    // mu_r, a length
-};
-
-enum class TangentialModel { Langston, Mindlin };
-enum class LeverConvention { ContactPoint, LammpsGranular };
-
-struct ModelOptions {
-  double normal_damping_prefactor = 8.0;  // P in eta_n; 8 (Table 4-1) or 6 (Tables 2-3, 3-1)
-  TangentialModel tangential = TangentialModel::Langston;
-  LeverConvention lever = LeverConvention::ContactPoint;
-};
-
-// ---- sub-models ---------------------------------------------------------------------------
-// E* = E / (2 (1 - nu^2)) for two bodies of the same material (thesis, below Table 4-1).
-double effective_modulus(double youngs_modulus, double poisson_ratio);
-// G* = G / (2 (2 - nu)), G = E / (2 (1 + nu)) (Mindlin 1949, same material).
-double effective_shear_modulus(double youngs_modulus, double poisson_ratio);
-// F_cn = 4/3 E* sqrt(R*) delta^(3/2).
-double hertz_normal_force(double estar, double rstar, double delta);
-// eta_n = c_n sqrt(P m E* sqrt(R* delta)).
-double normal_damping_coefficient(double c_n, double prefactor, double meff, double estar,
-                                  double rstar, double delta);
-// delta_t,max = mu_s (2 - nu) / (2 (1 - nu)) delta_n.
-double langston_max_tangential_displacement(double mu_s, double poisson_ratio, double delta);
-// mu_s F_cn [1 - (1 - min(dt, dt_max)/dt_max)^(3/2)].
-double langston_tangential_elastic_force(double mu_s, double fcn, double dt, double dt_max);
-// eta_t = c_t sqrt(6 mu_s m F_cn sqrt(1 - dt/dt_max) / dt_max), dt < dt_max.
-double langston_tangential_damping_coefficient(double c_t, double mu_s, double meff, double fcn,
-                                               double dt, double dt_max);
-// k_t = 8 G* sqrt(R* delta).
-double mindlin_tangential_stiffness(double gstar, double rstar, double delta);
-// M_r = -mu_r F_cn w/|w| (zero for w = 0).
-Vec3 rolling_friction_torque(double mu_r, double fcn, const Vec3 &relative_omega);
-
-// ---- combined model -----------------------------------------------------------------------
-struct ContactKinematics {
-  Vec3 x_i{0, 0, 0}, x_j{0, 0, 0};  // centres (x_j unused for a wall)
-  Vec3 v_i{0, 0, 0}, v_j{0, 0, 0};
-  Vec3 omega_i{0, 0, 0}, omega_j{0, 0, 0};
-  double meff = 0.0;  // m_ij (m_i for a wall)
-  bool wall = false;
-};
-
-struct ContactForces {
-  Vec3 force_i{0, 0, 0};   // on i; j (or the wall) receives -force_i
-  Vec3 torque_i{0, 0, 0};
-  Vec3 torque_j{0, 0, 0};  // zero for a wall
-  double normal_elastic = 0.0;  // F_cn
-  bool sliding = false;
-};
-
-// History per contact: the accumulated tangential displacement delta_t (lab frame, i relative to j).
-constexpr int kTangentialHistorySize = 3;
-
-// The material constants of one type pair that do not depend on the contact, computed once from
-// the coefficients (pair init_style / fix init) instead of per contact. Each is evaluated with the
-// same expression (and operation order) as the per-contact sub-model above, so that using them
-// changes no result bit: E*, G*, 4/3 E* (F_cn = (4/3 E*) sqrt(R* delta) delta) and the factor of
-// delta_t,max = [mu_s (2 - nu) / (2 (1 - nu))] delta_n.
-struct ModelConstants {
-  InteractionCoefficients coeff;
-  double estar = 0.0;          // E*
-  double gstar = 0.0;          // G*
-  double hertz_factor = 0.0;   // 4/3 E*
-  double dt_max_factor = 0.0;  // mu_s (2 - nu) / (2 (1 - nu))
-};
-ModelConstants model_constants(const InteractionCoefficients &coeff);
-
-namespace detail {
-inline Vec3 add(const Vec3 &a, const Vec3 &b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-inline Vec3 sub(const Vec3 &a, const Vec3 &b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline Vec3 scale(double s, const Vec3 &a) { return {s * a[0], s * a[1], s * a[2]}; }
-inline double dot(const Vec3 &a, const Vec3 &b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline Vec3 cross(const Vec3 &a, const Vec3 &b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-// Rotate the stored tangential displacement into the current tangent plane, keeping its length
-// (Luding 2008, Granular Matter 10:235, Eq. 17; as LAMMPS pair granular). LAMMPS skips the
-// update when the normal part is negligible against the Coulomb limit (the mindlin law here).
-inline void rotate_into_tangent_plane(double *h, const Vec3 &n, double normal_stiffness,
-                                      double coulomb_limit) {
-  const double along = h[0] * n[0] + h[1] * n[1] + h[2] * n[2];
-  if (!(std::fabs(along) * normal_stiffness > 1e-10 * coulomb_limit)) return;
-  const double before = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-  for (int k = 0; k < 3; ++k) h[k] -= along * n[k];
-  const double after = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-  const double factor = after > 0.0 ? before / after : 0.0;
-  for (int k = 0; k < 3; ++k) h[k] *= factor;
-}
-// The same rotation, always done (the langston law): |h| before / after as one square root.
-inline void rotate_into_tangent_plane(double *h, const Vec3 &n) {
-  const double along = h[0] * n[0] + h[1] * n[1] + h[2] * n[2];
-  const double before2 = h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
-  for (int k = 0; k < 3; ++k) h[k] -= along * n[k];
-  const double after2 = h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
-  const double factor = after2 > 0.0 ? std::sqrt(before2 / after2) : 0.0;
-  for (int k = 0; k < 3; ++k) h[k] *= factor;
-}
-}  // namespace detail
-
-#if defined(__GNUC__)
-#define FLUIDBED_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define FLUIDBED_ALWAYS_INLINE inline
-#endif
-
-// The tangential force f_t of a touching contact (mindlin or langston law, the equations at the
-// top of this file) from the normal n, the tangential relative velocity u_t, F_cn = f_elastic,
-// the normal force f_normal = F_cn + eta_n u_n, eta_n, sqrt(R* delta) and delta; advances the
-// history h if update_history. Returns true when sliding. Shared by evaluate_contact and
-// evaluate_sphere_pair.
-FLUIDBED_ALWAYS_INLINE bool tangential_force(const Vec3 &n, const Vec3 &u_t, double f_elastic,
-                                             double f_normal, double eta_n, double sqrt_rd,
-                                             double delta, double meff, const ModelConstants &mc,
-                                             const ModelOptions &options, double dt, double *h,
-                                             bool update_history, Vec3 &f_t) {
-  using namespace detail;
-  const InteractionCoefficients &c = mc.coeff;
-  f_t = Vec3{0.0, 0.0, 0.0};
-  if (options.tangential == TangentialModel::Mindlin) {
-    const double k_t = 8.0 * mc.gstar * sqrt_rd;  // k_t = 8 G* sqrt(R* delta)
-    const double eta_t = c.tangential_damping * eta_n;
-    const double coulomb = c.friction * std::fabs(f_normal);
-    if (update_history) {
-      rotate_into_tangent_plane(h, n, k_t, coulomb);
-      for (int d = 0; d < 3; ++d) h[d] += u_t[d] * dt;
-    }
-    for (int d = 0; d < 3; ++d) f_t[d] = -k_t * h[d] - eta_t * u_t[d];
-    const double ft2 = dot(f_t, f_t);
-    if (ft2 > coulomb * coulomb) {  // |f_t| > mu |F_n| (no square root while sticking)
-      const double hm2 = h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
-      if (hm2 != 0.0) {
-        // as LAMMPS, the displacement is reset to the Coulomb limit even when not advancing
-        const double ratio = coulomb / std::sqrt(ft2), inv_kt = 1.0 / k_t;
-        for (int d = 0; d < 3; ++d) {
-          f_t[d] *= ratio;
-          h[d] = -(f_t[d] + eta_t * u_t[d]) * inv_kt;
-        }
-      } else {
-        f_t = {0.0, 0.0, 0.0};
-      }
-      return true;
-    }
-    return false;
-  }
-  if (!(c.friction > 0.0)) {
-    if (update_history) h[0] = h[1] = h[2] = 0.0;
-    return false;
-  }
-  if (update_history) {
-    rotate_into_tangent_plane(h, n);
-    for (int d = 0; d < 3; ++d) h[d] += u_t[d] * dt;
-  }
-  const double dt_max = mc.dt_max_factor * delta;  // delta_t,max
-  const double hm = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-  const double inv_hm = hm > 0.0 ? 1.0 / hm : 0.0;  // direction h / |h|
-  if (hm >= dt_max) {
-    // Coulomb sliding, f_t = -mu_s F_cn delta_t / |delta_t|; hold |delta_t| at delta_t,max
-    const double f = -c.friction * f_elastic * inv_hm;
-    for (int d = 0; d < 3; ++d) f_t[d] = f * h[d];
-    if (update_history) {
-      const double hold = dt_max * inv_hm;
-      for (int d = 0; d < 3; ++d) h[d] *= hold;
-    }
-    return true;
-  }
-  // |delta_t| < delta_t,max: remaining = 1 - |delta_t|/delta_t,max, shared by
-  // F_ct = mu_s F_cn (1 - remaining^(3/2)) and eta_t = c_t sqrt(6 mu_s m F_cn sqrt(remaining)
-  // / delta_t,max) (the sub-models' min/max clamps are inactive here)
-  const double inv_dt_max = 1.0 / dt_max;
-  const double remaining = 1.0 - hm * inv_dt_max;
-  const double sqrt_remaining = std::sqrt(remaining);
-  const double f_et = c.friction * f_elastic * (1.0 - remaining * sqrt_remaining);
-  const double eta_t = c.tangential_damping *
-                       std::sqrt(6.0 * c.friction * meff * f_elastic * sqrt_remaining * inv_dt_max);
-  const double along_h = -f_et * inv_hm;
-  for (int d = 0; d < 3; ++d) f_t[d] = along_h * h[d] - eta_t * u_t[d];
-  return false;
-}
+// History per contact: the tangential displacement delta_t (lab frame, i relative to j), as the
+// tangential sub-models declare it.
+constexpr int kTangentialHistorySize = LangstonTangential::history_size;
+static_assert(MindlinTangential::history_size == kTangentialHistorySize,
+              "the styles store one history layout for every tangential law");
 
 // The normal force of a touching contact (thesis Table 4-1): F_cn = 4/3 E* sqrt(R* delta) delta and
 // eta_n = c_n sqrt(P m E* sqrt(R* delta)), with sqrt(R* delta) shared; the normal force on i is
 // -(F_cn + eta_n u_n) n (u_n > 0: approaching). Shared by evaluate_contact and evaluate_sphere_pair.
-struct NormalForce {
-  double sqrt_rd;    // sqrt(R* delta)
-  double f_elastic;  // F_cn
-  double eta_n;      // eta_n
-  double f_normal;   // F_cn + eta_n u_n
-};
+using NormalForce = formulas::NormalTerms<ScalarOps>;
 FLUIDBED_ALWAYS_INLINE NormalForce normal_force(double rstar, double delta, double u_normal, double meff,
                                                 const ModelConstants &mc, const ModelOptions &options) {
-  NormalForce nf;
-  nf.sqrt_rd = std::sqrt(rstar * delta);
-  nf.f_elastic = mc.hertz_factor * nf.sqrt_rd * delta;
-  nf.eta_n = mc.coeff.normal_damping *
-             std::sqrt(options.normal_damping_prefactor * meff * mc.estar * nf.sqrt_rd);
-  nf.f_normal = nf.f_elastic + nf.eta_n * u_normal;
-  return nf;
+  return formulas::normal_terms<ScalarOps>(rstar, delta, u_normal, meff, mc.hertz_factor, mc.estar,
+                                           mc.coeff.normal_damping, options.normal_damping_prefactor);
 }
 
 // M_r = -mu_r F_cn w/|w| (w the relative angular velocity), zero for mu_r = 0 or w = 0.
 FLUIDBED_ALWAYS_INLINE Vec3 rolling_torque(const InteractionCoefficients &c, double f_elastic,
                                            const Vec3 &w_rel) {
-  if (c.rolling_friction == 0.0) return Vec3{0.0, 0.0, 0.0};
+  if (c.rolling_friction == 0.0) return Vec3{0.0, 0.0, 0.0};  // (no square root without rolling friction)
   const double wm = std::sqrt(detail::dot(w_rel, w_rel));
-  if (wm == 0.0) return Vec3{0.0, 0.0, 0.0};
-  return detail::scale(-c.rolling_friction * f_elastic / wm, w_rel);
+  return detail::scale(formulas::rolling_factor<ScalarOps>(c.rolling_friction, f_elastic, wm), w_rel);
 }
 
 // Forces and torques of one touching contact (the equations at the top of this file), with the
@@ -257,9 +70,10 @@ FLUIDBED_ALWAYS_INLINE Vec3 rolling_torque(const InteractionCoefficients &c, dou
 // out-of-line copy that zero-fills and copies the result structs for every contact): the pair style and the wall fix call it once per
 // contact and step. history (kTangentialHistorySize values) is read and, if update_history,
 // advanced by one step dt (LAMMPS does not advance it during setup).
+template <class Tangential>
 FLUIDBED_ALWAYS_INLINE ContactForces evaluate_contact(const ContactGeometry &g, const ContactKinematics &k,
-                                      const ModelConstants &mc, const ModelOptions &options,
-                                      double dt, double *h, bool update_history) {
+                                                      const ModelConstants &mc, const ModelOptions &options,
+                                                      double dt, double *h, bool update_history) {
   using namespace detail;
   const InteractionCoefficients &c = mc.coeff;
   ContactForces out;
@@ -289,8 +103,8 @@ FLUIDBED_ALWAYS_INLINE ContactForces evaluate_contact(const ContactGeometry &g, 
 
   // tangential force
   Vec3 f_t;
-  out.sliding = tangential_force(n, u_t, nf.f_elastic, nf.f_normal, nf.eta_n, nf.sqrt_rd, delta, k.meff,
-                                 mc, options, dt, h, update_history, f_t);
+  out.sliding = Tangential::force(n, u_t, nf.f_elastic, nf.f_normal, nf.eta_n, nf.sqrt_rd, delta, k.meff, mc,
+                                  dt, h, update_history, f_t);
 
   out.force_i = add(scale(-nf.f_normal, n), f_t);
 
@@ -301,6 +115,23 @@ FLUIDBED_ALWAYS_INLINE ContactForces evaluate_contact(const ContactGeometry &g, 
   out.torque_i = add(cross(lever_i_torque, out.force_i), m_roll);
   if (!k.wall) out.torque_j = sub(cross(lever_j_contact, scale(-1.0, out.force_i)), m_roll);
   return out;
+}
+
+// The same with the tangential law chosen at run time from options.tangential (for callers outside
+// a hot loop; the styles dispatch once per force computation, with_tangential below).
+FLUIDBED_ALWAYS_INLINE ContactForces evaluate_contact(const ContactGeometry &g, const ContactKinematics &k,
+                                                      const ModelConstants &mc, const ModelOptions &options,
+                                                      double dt, double *h, bool update_history) {
+  if (options.tangential == TangentialModel::Mindlin)
+    return evaluate_contact<MindlinTangential>(g, k, mc, options, dt, h, update_history);
+  return evaluate_contact<LangstonTangential>(g, k, mc, options, dt, h, update_history);
+}
+
+// Calls f(T{}) with T the tangential sub-model of the options: the one run-time dispatch of a
+// force computation, outside its loop (f is a generic lambda whose body is the loop).
+template <class F> inline auto with_tangential(TangentialModel m, F &&f) {
+  if (m == TangentialModel::Mindlin) return f(MindlinTangential{});
+  return f(LangstonTangential{});
 }
 
 class HertzMindlinModel {
@@ -319,6 +150,12 @@ class HertzMindlinModel {
                          const ModelConstants &constants, double dt, double *history,
                          bool update_history) const {
     return evaluate_contact(geometry, kin, constants, options_, dt, history, update_history);
+  }
+  // The same with the tangential sub-model fixed at compile time (with_tangential).
+  template <class Tangential>
+  ContactForces evaluate_with(const ContactGeometry &geometry, const ContactKinematics &kin,
+                              const ModelConstants &constants, double dt, double *history, bool update_history) const {
+    return evaluate_contact<Tangential>(geometry, kin, constants, options_, dt, history, update_history);
   }
 
  private:

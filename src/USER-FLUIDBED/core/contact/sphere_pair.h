@@ -27,7 +27,8 @@ struct SpherePairForces {
 
 // d = x_j - x_i and rsq = |d|^2 (the pair loop has both). Returns false (out untouched, history
 // not read) when the spheres do not overlap; else the forces, with the history advanced as by
-// evaluate_contact.
+// evaluate_contact. Tangential: the tangential sub-model (LangstonTangential, MindlinTangential).
+template <class Tangential>
 FLUIDBED_ALWAYS_INLINE bool evaluate_sphere_pair(const Vec3 &d, double rsq, double r_i, double r_j,
                                                  const double *v_i, const double *v_j,
                                                  const double *w_i, const double *w_j, double meff,
@@ -58,8 +59,8 @@ FLUIDBED_ALWAYS_INLINE bool evaluate_sphere_pair(const Vec3 &d, double rsq, doub
   out.normal_elastic = nf.f_elastic;
 
   Vec3 f_t;
-  out.sliding = tangential_force(n, u_t, nf.f_elastic, nf.f_normal, nf.eta_n, nf.sqrt_rd, delta, meff, mc,
-                                 options, dt, h, update_history, f_t);
+  out.sliding = Tangential::force(n, u_t, nf.f_elastic, nf.f_normal, nf.eta_n, nf.sqrt_rd, delta, meff, mc, dt, h,
+                                  update_history, f_t);
   for (int k = 0; k < 3; ++k) out.force_i[k] = f_t[k] - nf.f_normal * n[k];
 
   const Vec3 nxf = cross(n, f_t);
@@ -70,6 +71,19 @@ FLUIDBED_ALWAYS_INLINE bool evaluate_sphere_pair(const Vec3 &d, double rsq, doub
     out.torque_j[k] = a_j * nxf[k] - m_roll[k];
   }
   return true;
+}
+
+// The same with the tangential law chosen at run time from options.tangential.
+FLUIDBED_ALWAYS_INLINE bool evaluate_sphere_pair(const Vec3 &d, double rsq, double r_i, double r_j,
+                                                 const double *v_i, const double *v_j, const double *w_i,
+                                                 const double *w_j, double meff, const ModelConstants &mc,
+                                                 const ModelOptions &options, double dt, double *h,
+                                                 bool update_history, SpherePairForces &out) {
+  if (options.tangential == TangentialModel::Mindlin)
+    return evaluate_sphere_pair<MindlinTangential>(d, rsq, r_i, r_j, v_i, v_j, w_i, w_j, meff, mc, options, dt, h,
+                                                   update_history, out);
+  return evaluate_sphere_pair<LangstonTangential>(d, rsq, r_i, r_j, v_i, v_j, w_i, w_j, meff, mc, options, dt, h,
+                                                  update_history, out);
 }
 
 }  // namespace contact

@@ -34,6 +34,7 @@ struct Policy {
   static V band(V a, V b) { return _mm256_and_pd(a, b); }
   static V select(V mask, V yes, V no) { return _mm256_blendv_pd(no, yes, mask); }
   static int movemask(V mask) { return _mm256_movemask_pd(mask); }
+  static V div_or_zero(V mask, V a, V b) { return select(mask, div(a, select(mask, b, set1(1.0))), set1(0.0)); }
 };
 #include "contact/sphere_pair_simd_body.h"
 }  // namespace avx2

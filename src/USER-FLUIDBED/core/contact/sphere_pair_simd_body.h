@@ -8,7 +8,14 @@
 // the lanes; add,
 // sub, mul, div, sqrt, comparisons as masks, select(mask, yes, no), load/store), and included by
 // each instruction set's header or source inside its own namespace (sse2, avx2) after defining
-// its policy there: no include guard on purpose. Requires lanes_usable(b).
+// its policy there: no include guard on purpose. Requires lanes_usable(b). The physics formulas
+// (normal force, Langston sticking and sliding, the history's length-keeping rotation, rolling
+// friction) are those of contact_formulas_body.h, the same text as the scalar kernels', included
+// here into this instruction set's namespace; what remains below is the vector algebra of the
+// sphere geometry and the lane bookkeeping.
+namespace formulas {
+#include "contact/contact_formulas_body.h"
+}  // namespace formulas
 // (a0 c0 + a1 c1) + a2 c2, the cross product and s a, as detail::dot, cross, scale
 template <class S> inline typename S::V lanes_dot(const typename S::V3 &a, const typename S::V3 &c) {
   return S::add(S::add(S::mul(a.x, c.x), S::mul(a.y, c.y)), S::mul(a.z, c.z));
@@ -64,13 +71,11 @@ inline void sphere_pairs_lanes(const SpherePairLanes<S::width> &b, const ModelOp
                S::sub(u.z, S::mul(u_normal, n.z))};
 
   const V meff = S::load(b.meff);
-  const V sqrt_rd = S::sqrt(S::mul(rstar, delta));
-  const V f_elastic = S::mul(S::mul(lanes_of<S, W>(b, &ModelConstants::hertz_factor), sqrt_rd), delta);
-  const V eta_n = S::mul(
-      lanes_of<S, W>(b, &InteractionCoefficients::normal_damping),
-      S::sqrt(S::mul(S::mul(S::mul(S::set1(options.normal_damping_prefactor), meff), lanes_of<S, W>(b, &ModelConstants::estar)),
-                     sqrt_rd)));
-  const V f_normal = S::add(f_elastic, S::mul(eta_n, u_normal));
+  const auto nt = formulas::normal_terms<S>(rstar, delta, u_normal, meff, lanes_of<S, W>(b, &ModelConstants::hertz_factor),
+                                            lanes_of<S, W>(b, &ModelConstants::estar),
+                                            lanes_of<S, W>(b, &InteractionCoefficients::normal_damping),
+                                            S::set1(options.normal_damping_prefactor));
+  const V f_elastic = nt.f_elastic, f_normal = nt.f_normal;
 
   // history: rotate into the tangent plane keeping its length, then advance by u_t dt
   V3 h;
@@ -83,35 +88,24 @@ inline void sphere_pairs_lanes(const SpherePairLanes<S::width> &b, const ModelOp
   const V before2 = lanes_dot<S>(h, h);
   h = V3{S::sub(h.x, S::mul(along, n.x)), S::sub(h.y, S::mul(along, n.y)), S::sub(h.z, S::mul(along, n.z))};
   const V after2 = lanes_dot<S>(h, h);
-  const V after_pos = S::gt(after2, zero);
-  const V factor = S::select(after_pos, S::sqrt(S::div(before2, S::select(after_pos, after2, one))), zero);
-  h = lanes_scale<S>(factor, h);
+  h = lanes_scale<S>(formulas::length_keeping_factor<S>(before2, after2), h);
   h = V3{S::add(h.x, S::mul(u_t.x, vdt)), S::add(h.y, S::mul(u_t.y, vdt)), S::add(h.z, S::mul(u_t.z, vdt))};
 
   const V mu = lanes_of<S, W>(b, &InteractionCoefficients::friction);
   const V dt_max = S::mul(lanes_of<S, W>(b, &ModelConstants::dt_max_factor), delta);
   const V hm = S::sqrt(lanes_dot<S>(h, h));
-  const V hm_pos = S::gt(hm, zero);
-  const V inv_hm = S::select(hm_pos, S::div(one, S::select(hm_pos, hm, one)), zero);
-  const V sliding = S::ge(hm, dt_max);
+  const V inv_hm = formulas::inverse_or_zero<S>(hm);
+  const auto sliding = S::ge(hm, dt_max);
   // sticking (|h| < dt_max); in sliding lanes these are unused (remaining < 0 gives NaN there)
-  const V inv_dt_max = S::div(one, dt_max);
-  const V remaining = S::sub(one, S::mul(hm, inv_dt_max));
-  const V sqrt_remaining = S::sqrt(remaining);
-  const V f_et = S::mul(S::mul(mu, f_elastic), S::sub(one, S::mul(remaining, sqrt_remaining)));
-  const V eta_t = S::mul(
-      lanes_of<S, W>(b, &InteractionCoefficients::tangential_damping),
-      S::sqrt(S::mul(S::mul(S::mul(S::mul(S::mul(S::set1(6.0), mu), meff), f_elastic), sqrt_remaining),
-                     inv_dt_max)));
-  const V along_stick = S::mul(S::neg(f_et), inv_hm);
+  const auto stick = formulas::langston_sticking<S>(mu, lanes_of<S, W>(b, &InteractionCoefficients::tangential_damping),
+                                                    meff, f_elastic, hm, inv_hm, dt_max);
   // sliding: f_t = (-mu F_cn / |h|) h, h held at dt_max
-  const V along_slide = S::mul(S::mul(S::neg(mu), f_elastic), inv_hm);
-  const V along_h = S::select(sliding, along_slide, along_stick);
-  const V eta_u = S::select(sliding, zero, eta_t);
+  const V along_h = S::select(sliding, formulas::langston_sliding<S>(mu, f_elastic, inv_hm), stick.along_h);
+  const V eta_u = S::select(sliding, zero, stick.eta_t);
   const V3 f_t{S::sub(S::mul(along_h, h.x), S::mul(eta_u, u_t.x)),
                S::sub(S::mul(along_h, h.y), S::mul(eta_u, u_t.y)),
                S::sub(S::mul(along_h, h.z), S::mul(eta_u, u_t.z))};
-  const V hold = S::select(sliding, S::mul(dt_max, inv_hm), one);
+  const V hold = S::select(sliding, formulas::langston_hold<S>(dt_max, inv_hm), one);
   const V3 h_new = lanes_scale<S>(hold, h);
 
   const V3 force{S::sub(f_t.x, S::mul(f_normal, n.x)), S::sub(f_t.y, S::mul(f_normal, n.y)),
@@ -121,8 +115,7 @@ inline void sphere_pairs_lanes(const SpherePairLanes<S::width> &b, const ModelOp
   const V3 w_rel{S::sub(wi.x, wj.x), S::sub(wi.y, wj.y), S::sub(wi.z, wj.z)};
   const V mu_r = lanes_of<S, W>(b, &InteractionCoefficients::rolling_friction);
   const V wm = S::sqrt(lanes_dot<S>(w_rel, w_rel));
-  const V roll_on = S::band(S::neq(mu_r, zero), S::neq(wm, zero));
-  const V roll = S::select(roll_on, S::div(S::mul(S::neg(mu_r), f_elastic), S::select(roll_on, wm, one)), zero);
+  const V roll = formulas::rolling_factor<S>(mu_r, f_elastic, wm);
   const V3 m_roll = lanes_scale<S>(roll, w_rel);
   const V3 ti{S::add(S::mul(ai, nxf.x), m_roll.x), S::add(S::mul(ai, nxf.y), m_roll.y),
               S::add(S::mul(ai, nxf.z), m_roll.z)};

@@ -45,6 +45,7 @@ struct Policy {
   static V band(V a, V b) { return _mm_and_pd(a, b); }
   static V select(V mask, V yes, V no) { return _mm_or_pd(_mm_and_pd(mask, yes), _mm_andnot_pd(mask, no)); }
   static int movemask(V mask) { return _mm_movemask_pd(mask); }
+  static V div_or_zero(V mask, V a, V b) { return select(mask, div(a, select(mask, b, set1(1.0))), set1(0.0)); }
 };
 #include "contact/sphere_pair_simd_body.h"
 }  // namespace sse2
