@@ -45,16 +45,9 @@ class Beetstra final : public DragLaw {
   Result evaluate(const Fluid &fluid, const Mixture &mix, const Particle &p, double slip) const override
   {
     validate_common(name(), fluid, mix, p, slip);
-    const double eps = mix.eps, phi = 1.0 - eps;
-    const MixtureMean m = mixture_mean(mix, p.d_v, false);
-    const double y = p.d_v / m.d_mean;
-    const double Re_mean = bed_reynolds(fluid, eps, m.d_mean, slip);
-    const double F = beetstra_F(eps, Re_mean) * correction(eps, phi, y, m);
-    const double K = 3.0 * kPi * fluid.mu * p.d_v * eps * F;
-    Result r = make_result(name(), K, Re_mean, 0.0, fluid, eps, p.d_v);
-    const double Re_own = bed_reynolds(fluid, eps, p.d_v, slip);
-    r.Cd = Re_own > 0.0 ? 24.0 * r.F / Re_own : r.Cd;
-    return r;
+    const PolydisperseBed b = polydisperse_bed(fluid, mix, p, slip);
+    const double F = beetstra_F(b.eps, b.Re_mean) * correction(b.eps, b.phi, b.y, b.m);
+    return result_from_normalised_drag(name(), F, fluid, b, p, slip);
   }
 
  private:

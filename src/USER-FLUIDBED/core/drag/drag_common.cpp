@@ -213,4 +213,25 @@ MixtureMean mixture_mean(const Mixture &mix, double own_d, bool use_projected)
   return m;
 }
 
+PolydisperseBed polydisperse_bed(const Fluid &fluid, const Mixture &mix, const Particle &p, double slip)
+{
+  PolydisperseBed b;
+  b.eps = mix.eps;
+  b.phi = 1.0 - b.eps;
+  b.m = mixture_mean(mix, p.d_v, false);
+  b.y = p.d_v / b.m.d_mean;
+  b.Re_mean = bed_reynolds(fluid, b.eps, b.m.d_mean, slip);
+  return b;
+}
+
+Result result_from_normalised_drag(const std::string &law, double F, const Fluid &fluid, const PolydisperseBed &bed,
+                                   const Particle &p, double slip)
+{
+  const double K = 3.0 * kPi * fluid.mu * p.d_v * bed.eps * F;
+  Result r = make_result(law, K, bed.Re_mean, 0.0, fluid, bed.eps, p.d_v);
+  const double Re_own = bed_reynolds(fluid, bed.eps, p.d_v, slip);
+  r.Cd = Re_own > 0.0 ? 24.0 * r.F / Re_own : r.Cd;
+  return r;
+}
+
 }  // namespace fluidbed::drag::detail

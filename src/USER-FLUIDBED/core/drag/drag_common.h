@@ -99,4 +99,17 @@ struct MixtureMean {
 // the same sense (used for the fall-back).
 MixtureMean mixture_mean(const Mixture &mix, double own_d, bool use_projected);
 
+// ---------------------------------------------------------------- polydisperse Stokes-normalised laws
+// The bed state the polydisperse laws (Beetstra et al. 2007, Yin & Sundaresan 2009) read: eps, phi =
+// 1 - eps, the cell's Sauter mean <d>, y = d_v/<d> and Re = rho eps <d> |u-v| / mu of the mean diameter.
+struct PolydisperseBed {
+  double eps, phi, y, Re_mean;
+  MixtureMean m;
+};
+PolydisperseBed polydisperse_bed(const Fluid &fluid, const Mixture &mix, const Particle &p, double slip);
+// The Result of a drag given as the Stokes-normalised F = K / (3 pi mu d_v eps) (van der Hoef et al.
+// 2005): K = 3 pi mu d_v eps F, Re of the mixture mean, and C_D = 24 F / Re with the particle's own Re.
+Result result_from_normalised_drag(const std::string &law, double F, const Fluid &fluid, const PolydisperseBed &bed,
+                                   const Particle &p, double slip);
+
 }  // namespace fluidbed::drag::detail

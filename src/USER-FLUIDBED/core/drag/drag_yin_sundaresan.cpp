@@ -37,18 +37,12 @@ class YinSundaresan final : public DragLaw {
   Result evaluate(const Fluid &fluid, const Mixture &mix, const Particle &p, double slip) const override
   {
     validate_common(name(), fluid, mix, p, slip);
-    const double eps = mix.eps, phi = 1.0 - eps;
-    const MixtureMean m = mixture_mean(mix, p.d_v, false);
-    const double y = p.d_v / m.d_mean;
-    const double Re_mean = bed_reynolds(fluid, eps, m.d_mean, slip);
-    const double F_star = beetstra_form_ ? beetstra_F(eps, Re_mean) : vanderhoef_F_low_re(eps);
+    const PolydisperseBed b = polydisperse_bed(fluid, mix, p, slip);
+    const double eps = b.eps, phi = b.phi, y = b.y;
+    const double F_star = beetstra_form_ ? beetstra_F(eps, b.Re_mean) : vanderhoef_F_low_re(eps);
     const double a = 1.0 - 2.66 * phi + 9.096 * phi * phi - 11.338 * phi * phi * phi;
     const double F = 1.0 / eps + (F_star - 1.0 / eps) * (a * y + (1.0 - a) * y * y);
-    const double K = 3.0 * kPi * fluid.mu * p.d_v * eps * F;
-    Result r = make_result(name(), K, Re_mean, 0.0, fluid, eps, p.d_v);
-    const double Re_own = bed_reynolds(fluid, eps, p.d_v, slip);
-    r.Cd = Re_own > 0.0 ? 24.0 * r.F / Re_own : r.Cd;
-    return r;
+    return result_from_normalised_drag(name(), F, fluid, b, p, slip);
   }
 
  private:
