@@ -5,7 +5,8 @@
 //  - interpolation reproduces a linear field exactly for symmetric weights and for hand-made weights,
 //    and adds the hydrostatic -rho g to d p / d z;
 //  - the deposited K_i, K_i v_i sum (times the cell volume) to sum K_i and sum K_i v_i;
-//  - a particle mapped beyond a block's halo is reported with the cell it reached.
+//  - a particle mapped beyond a block's halo is reported with the cell it reached (also by the kernel's
+//    separable fast path, which must give the cells and weights of map_particle + local_of_global);
 //  - the default kernel width (mapping kernel auto) is the smallest edge of the directions with more than one cell.
 #include "fluid/block.h"
 #include "fluid/particle_fields.h"
@@ -229,6 +230,54 @@ TEST(ParticleFields, ParticleBeyondTheHaloIsReported)
   EXPECT_FALSE(map_to_block(g, b, m, x, semi, kIdentity, w, bad));
   EXPECT_TRUE(w.empty());
   EXPECT_EQ(bad, g.index(7, 0, 0));
+}
+
+// The kernel's separable path of map_to_block against the definition: map_particle's global cells and
+// weights, each cell turned into the block's local index by local_of_global. A rank block in the middle
+// of a grid with a periodic x, walls in y and z, particles near the walls (mirrored weights), across the
+// periodic seam and in the interior; equal to the bit.
+TEST(ParticleFields, KernelFastPathGivesTheCellsAndWeightsOfTheDefinition)
+{
+  const Grid g({12, 6, 20}, {0, 0, 0}, {0.12, 0.06, 0.2}, {true, false, false});
+  CellBox own;
+  own.lo = {0, 0, 5};
+  own.hi = {6, 6, 15};
+  const Block b(g, own, {{4, 4, 4}});
+  MappingParams m;
+  m.kind = Mapping::Kernel;
+  m.sigma = 0.011;
+  const double semi[3] = {0.002, 0.002, 0.002};
+  const double xs[][3] = {{0.003, 0.004, 0.09}, {0.059, 0.03, 0.1}, {0.001, 0.058, 0.13}, {0.03, 0.03, 0.07}};
+  for (const auto &x : xs) {
+    std::vector<CellWeight> fast, ref;
+    std::size_t bad = 0;
+    ASSERT_TRUE(map_to_block(g, b, m, x, semi, kIdentity, fast, bad));
+    map_particle(g, m, x, semi, kIdentity, ref);
+    ASSERT_EQ(fast.size(), ref.size());
+    double sum = 0.0;
+    for (std::size_t k = 0; k < ref.size(); k++) {
+      std::size_t local = 0;
+      ASSERT_TRUE(b.local_of_global(ref[k].cell, local));
+      EXPECT_EQ(fast[k].cell, local);
+      EXPECT_EQ(fast[k].w, ref[k].w);  // the same operations: bit-equal
+      sum += fast[k].w;
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-14);
+  }
+  // beyond the halo: the same cell is reported as by the definition (the first one outside)
+  const double far[3] = {0.03, 0.03, 0.04};
+  std::vector<CellWeight> w;
+  std::size_t bad = 0;
+  EXPECT_FALSE(map_to_block(g, b, m, far, semi, kIdentity, w, bad));
+  std::vector<CellWeight> ref;
+  map_particle(g, m, far, semi, kIdentity, ref);
+  std::size_t first_out = 0, local = 0;
+  for (const auto &cw : ref)
+    if (!b.local_of_global(cw.cell, local)) {
+      first_out = cw.cell;
+      break;
+    }
+  EXPECT_EQ(bad, first_out);
 }
 
 TEST(ParticleFields, AutoKernelWidthIsTheSmallestEdgeOfTheResolvedDirections)

@@ -47,24 +47,29 @@ int Block::wrap(int d, int q) const
   return q < 0 ? q + n : q;
 }
 
+bool Block::local_coord(int d, int q, int &u) const
+{
+  const int lo = ext_lo(d), hi = lo + ext_extent(d);
+  int x = q;
+  if (g_.periodic[d]) {
+    // the owned image if owned, else the first image inside the ext box
+    if (!(x >= own_.lo[d] && x < own_.hi[d])) {
+      const int n = g_.n[d];
+      x = lo + (((x - lo) % n) + n) % n;
+    }
+  }
+  if (x < lo || x >= hi) return false;
+  u = x;
+  return true;
+}
+
 bool Block::local_of_global(std::size_t gc, std::size_t &out) const
 {
   const std::size_t nxy = std::size_t(g_.n[0]) * g_.n[1];
   const int q[3] = {int(gc % g_.n[0]), int((gc % nxy) / g_.n[0]), int(gc / nxy)};
   int u[3];
-  for (int d = 0; d < 3; d++) {
-    const int lo = ext_lo(d), hi = lo + ext_extent(d);
-    int x = q[d];
-    if (g_.periodic[d]) {
-      // the owned image if owned, else the first image inside the ext box
-      if (!(x >= own_.lo[d] && x < own_.hi[d])) {
-        const int n = g_.n[d];
-        x = lo + (((x - lo) % n) + n) % n;
-      }
-    }
-    if (x < lo || x >= hi) return false;
-    u[d] = x;
-  }
+  for (int d = 0; d < 3; d++)
+    if (!local_coord(d, q[d], u[d])) return false;
   out = local(u[0], u[1], u[2]);
   return true;
 }

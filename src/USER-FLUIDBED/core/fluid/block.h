@@ -65,6 +65,9 @@ class Block {
   // Local index of global cell (linear global index, as from the mapping kernels, periodic directions
   // already wrapped): the image inside the ext box (the owned one if owned). False if no image is inside.
   bool local_of_global(std::size_t global_cell, std::size_t &out) const;
+  // The same along one direction: unwrapped ext-box coordinate u of wrapped global coordinate q along d
+  // (local_of_global is this per direction, combined by local()). False if no image is inside.
+  bool local_coord(int d, int q, int &u) const;
   // Wrapped global coordinate of unwrapped coordinate q along d; -1 outside a non-periodic domain.
   int wrap(int d, int q) const;
   // Local indices of the owned cells, in lexicographic (x fastest) order.

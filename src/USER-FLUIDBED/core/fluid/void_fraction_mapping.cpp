@@ -31,9 +31,13 @@ void add(std::vector<CellWeight> &out, std::size_t c, double w)
   out.push_back({c, w});
 }
 
+}  // namespace
+
 // 1-D Gaussian weights of the cells in direction d: cell index -> integral of the normal density over the
 // cell, with the mass beyond a wall mirrored back into the domain (reflecting boundary) or wrapped (periodic).
-void gaussian_1d(const Grid &g, int d, double x, double sigma, double cutoff, std::vector<std::pair<int, double>> &w)
+// The normal CDF is evaluated once per cell face (a face is shared by two cells).
+void kernel_weights_1d(const Grid &g, int d, double x, double sigma, double cutoff,
+                       std::vector<std::pair<int, double>> &w)
 {
   w.clear();
   const double h = g.h[d], lo = g.lo[d];
@@ -42,11 +46,11 @@ void gaussian_1d(const Grid &g, int d, double x, double sigma, double cutoff, st
   const double s = 1.0 / (std::sqrt(2.0) * sigma);
   auto cdf = [&](double z) { return 0.5 * std::erfc(-(z - x) * s); };
   double total = 0.0;
+  double a = 0.0;  // truncated tails go to the end cells so the weights sum to 1 exactly
   for (int i = i0; i <= i1; i++) {
-    double a = cdf(lo + i * h), b = cdf(lo + (i + 1) * h);
-    if (i == i0) a = 0.0;  // truncated tails go to the end cells so the weights sum to 1 exactly
-    if (i == i1) b = 1.0;
+    const double b = (i == i1) ? 1.0 : cdf(lo + (i + 1) * h);
     double wi = b - a;
+    a = b;
     int c = i;
     if (g.periodic[d]) {
       c = clamp_or_wrap(g, d, i);
@@ -67,8 +71,6 @@ void gaussian_1d(const Grid &g, int d, double x, double sigma, double cutoff, st
   }
   for (auto &p : w) p.second /= total;
 }
-
-}  // namespace
 
 double auto_kernel_sigma(const Grid &g)
 {
@@ -132,7 +134,7 @@ void map_particle(const Grid &g, const MappingParams &p, const double x[3], cons
   }
   // Kernel: separable Gaussian, exact cell integrals
   thread_local std::vector<std::pair<int, double>> w1[3];
-  for (int d = 0; d < 3; d++) gaussian_1d(g, d, x[d], p.sigma, p.cutoff, w1[d]);
+  for (int d = 0; d < 3; d++) kernel_weights_1d(g, d, x[d], p.sigma, p.cutoff, w1[d]);
   for (const auto &a : w1[2])
     for (const auto &b : w1[1])
       for (const auto &c : w1[0]) out.push_back({g.index(c.first, b.first, a.first), a.second * b.second * c.second});

@@ -45,6 +45,12 @@ struct MappingParams {
 void map_particle(const Grid &g, const MappingParams &p, const double x[3], const double semi[3], const double rot[9],
                   std::vector<CellWeight> &out);
 
+// The 1-D factors of the kernel mapping along d: (cell coordinate, weight) pairs summing to 1, walls mirrored,
+// periodic directions wrapped. map_particle's kernel weights are the products of the three (z outermost, x
+// innermost loop), in that order.
+void kernel_weights_1d(const Grid &g, int d, double x, double sigma, double cutoff,
+                       std::vector<std::pair<int, double>> &w);
+
 // The kernel width of 'mapping kernel auto' (the default mapping of fix fluidbed/cfd): the smallest cell edge
 // among the directions with more than one cell (the smallest edge if every direction has one cell). Our choice,
 // measured, not from the thesis: a Gaussian of sigma = h changes a cell's share of a particle smoothly over a
