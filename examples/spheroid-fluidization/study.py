@@ -322,13 +322,38 @@ def rz_fit(args, rows):
     return dict(Ue=fit.get("U_e", fit.get("Ue")), n=fit.get("n"), points=len(pts))
 
 
+def committed_rows(args):
+    """The rows of the committed results/<mode>/runs.csv: the runs reduced before, on this machine or another
+    (their dumps are not committed, so they cannot be reduced again here)."""
+    p = os.path.join(here, "results", os.path.basename(args.out), "runs.csv")
+    if args.ci or not os.path.exists(p):
+        return []
+    out = []
+    for r in csv.DictReader(open(p)):
+        row = {}
+        for k, v in r.items():
+            try:
+                row[k] = float(v) if v != "" else None
+            except ValueError:
+                row[k] = v
+        out.append(row)
+    return out
+
+
 def analyse(args):
-    rows = []
+    # the runs of this invocation reduced from output/, merged with the committed rows of every other run
+    # (a machine holds the dumps of its own runs only); a run reduced here replaces its committed row
+    fresh = {}
     for ar in args.ars:
         for u0 in args.u0s:
             r = reduce_run(args, ar, u0)
             if r:
-                rows.append(r)
+                fresh[(round(ar, 4), round(u0, 4))] = r
+    merged = {(round(r["AR"], 4), round(r["U0"], 4)): r for r in committed_rows(args)}
+    merged.update(fresh)
+    order = {round(a, 4): i for i, a in enumerate(AR_ALL)}
+    rows = sorted(merged.values(), key=lambda r: (order.get(round(r["AR"], 4), 99), r["AR"], r["U0"]))
+    args.ars = sorted({r["AR"] for r in rows}, key=lambda a: (order.get(round(a, 4), 99), a))
     if not rows:
         log("nothing to analyse in %s" % args.out)
         return
