@@ -324,7 +324,7 @@ def carry_save(out, carry, run_glob="AR*", run_files=CARRY_RUN_FILES, pour_glob=
     by_stem = {}
     for p in pours:  # the newest checkpoint of each pour that has not finished
         stem = os.path.basename(p).split(".check.")[0]
-        if any(b.startswith(stem.replace("pour.", "packed.")) for b in poured):
+        if any(b.startswith(stem.replace("pour.", "packed.", 1) + ".") for b in poured):
             continue
         if stem not in by_stem or os.path.getmtime(p) > os.path.getmtime(by_stem[stem]):
             by_stem[stem] = p

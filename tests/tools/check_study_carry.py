@@ -1,0 +1,88 @@
+#!/usr/bin/env python3
+"""tools/fluidbed_study.py carry_save / carry_restore: the state an unfinished study needs to resume on
+another machine. On a synthetic output directory (made here, bytes chosen here): an unfinished run keeps
+its newest checkpoint (the older one is left out) and its text files; a finished run (DONE) and the
+checkpoints of a finished pour are not carried; an unfinished pour's newest checkpoint and the poured beds
+are; restore into an empty directory gives back the same bytes (restart files travel gzip-compressed), and
+a restore into a directory that has a file or a finished run leaves them alone."""
+import os
+import sys
+import tempfile
+import time
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "lib"))
+sys.path.insert(0, os.path.join(here, "..", "..", "tools"))
+from fluidbed_testlib import Checks  # noqa: E402
+import fluidbed_study as fs  # noqa: E402
+
+checks = Checks("tools.study_carry")
+
+
+def write(path, data, age=0.0):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "wb") as f:
+        f.write(data)
+    t = time.time() - age
+    os.utime(path, (t, t))
+
+
+def read(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    out, carry, back = (os.path.join(tmp, d) for d in ("out", "carry", "back"))
+    new_ck, old_ck = os.urandom(5000), os.urandom(4000)
+    series = b"# step t zbed\n100 0.001 0.2\n200 0.002 0.21\n"
+    write(os.path.join(out, "AR1.0.U0.100", "run.check.a.restart"), old_ck, age=100)
+    write(os.path.join(out, "AR1.0.U0.100", "run.check.b.restart"), new_ck, age=10)
+    write(os.path.join(out, "AR1.0.U0.100", "run.series.txt"), series)
+    write(os.path.join(out, "AR1.0.U0.100", "wall.txt"), b"0 0.002 12.5\n")
+    write(os.path.join(out, "AR1.0.U0.100", "dump.run.100"), b"not carried")
+    write(os.path.join(out, "AR1.0.U0.200", "run.check.a.restart"), os.urandom(3000))
+    write(os.path.join(out, "AR1.0.U0.200", "run.series.txt"), series)
+    write(os.path.join(out, "AR1.0.U0.200", "DONE"), b"steady True t 2.0\n")
+    bed = os.urandom(7000)
+    write(os.path.join(out, "packed.AR1.0.N300.restart"), bed)
+    write(os.path.join(out, "pour.AR1.0.N300.check.0.restart"), os.urandom(100))  # finished pour: left out
+    pour_new, pour_old = os.urandom(6000), os.urandom(6000)
+    write(os.path.join(out, "pour.AR5.33.N300.check.0.restart"), pour_old, age=50)
+    write(os.path.join(out, "pour.AR5.33.N300.check.1.restart"), pour_new, age=5)
+    write(os.path.join(out, "log.pour.AR5.33.N300"), b"pour log\n")
+
+    written = fs.carry_save(out, carry)
+    names = sorted(os.path.relpath(w, carry) for w in written)
+    want = sorted(["AR1.0.U0.100/run.check.b.restart.gz", "AR1.0.U0.100/run.series.txt", "AR1.0.U0.100/wall.txt",
+                   "pour.AR5.33.N300.check.1.restart.gz", "packed.AR1.0.N300.restart.gz"])
+    checks.true(names == want, "carried exactly the resumable state: %s (want %s)" % (names, want))
+    checks.true(not os.path.exists(os.path.join(carry, "AR1.0.U0.200")), "a finished run is not carried")
+    checks.true(os.path.exists(os.path.join(carry, "log.pour.AR5.33.N300")), "the pour log goes with the pour")
+    checks.true(os.path.getsize(os.path.join(carry, "packed.AR1.0.N300.restart.gz")) > 0, "compressed bed written")
+
+    n = fs.carry_restore(carry, back, log=lambda m: None)
+    checks.true(n == 6, "restored 6 files (got %d)" % n)
+    checks.true(read(os.path.join(back, "AR1.0.U0.100", "run.check.b.restart")) == new_ck,
+                "the newest run checkpoint comes back byte for byte")
+    checks.true(read(os.path.join(back, "AR1.0.U0.100", "run.series.txt")) == series, "the series comes back")
+    checks.true(read(os.path.join(back, "pour.AR5.33.N300.check.1.restart")) == pour_new,
+                "the newest pour checkpoint comes back byte for byte")
+    checks.true(read(os.path.join(back, "packed.AR1.0.N300.restart")) == bed, "the poured bed comes back")
+    checks.true(fs.latest_checkpoint(os.path.join(back, "AR1.0.U0.100")) ==
+                os.path.join(back, "AR1.0.U0.100", "run.check.b.restart"), "the runner resumes from it")
+
+    # a second machine that already has a newer series and a finished copy of the run keeps them
+    other = os.path.join(tmp, "other")
+    write(os.path.join(other, "AR1.0.U0.100", "run.series.txt"), b"# newer\n")
+    n = fs.carry_restore(carry, other, log=lambda m: None)
+    checks.true(read(os.path.join(other, "AR1.0.U0.100", "run.series.txt")) == b"# newer\n",
+                "an existing file is not overwritten")
+    done_dir = os.path.join(tmp, "done")
+    write(os.path.join(done_dir, "AR1.0.U0.100", "DONE"), b"steady True\n")
+    fs.carry_restore(carry, done_dir, log=lambda m: None)
+    checks.true(not os.path.exists(os.path.join(done_dir, "AR1.0.U0.100", "run.check.b.restart")),
+                "a run finished on this machine is left alone")
+    checks.true(fs.carry_restore(os.path.join(tmp, "none"), back) == 0, "no carry directory: nothing restored")
+
+sys.exit(checks.report())
