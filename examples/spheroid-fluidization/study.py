@@ -179,6 +179,7 @@ def reduce_run(args, ar, u0):
     nd = os.path.exists(os.path.join(d, "DONE"))
     if not nd and not args.include_running:
         return None
+    steady_flag = nd and open(os.path.join(d, "DONE")).read().split()[1:2] == ["True"]
     wall = 0.0
     simt = 0.0
     if os.path.exists(os.path.join(d, "wall.txt")):
@@ -187,19 +188,22 @@ def reduce_run(args, ar, u0):
             wall += c
             simt += b - a
     ergun = ergun_dp(u0, mean(column(w, "eps")), mean(h), ar) / Wb
-    ent, top = entrained_from_dump(d)
+    ent, top = entrained_from_dump(d, mean(column(w, "eps")))
     th3, thxz = angles_from_dump(d)
-    return dict(AR=ar, U0=u0, t_end=t, window=args.window, steady=int(nd), dpW=mean(dpw), dpW_sd=sd(dpw),
+    return dict(AR=ar, U0=u0, t_end=t, window=args.window, steady=int(steady_flag), dpW=mean(dpw), dpW_sd=sd(dpw),
                 dpW_ergun=ergun, dp_over_ergun=mean(dpw) / ergun,
                 eps=mean(column(w, "eps")), eps_sd=sd(column(w, "eps")), h_bed=mean(h), theta=mean(column(w, "theta")),
                 theta_xz=thxz, theta_axis_3d=th3, entrained=ent, bed_top=top, above_h_3dv=mean(column(w, "nent")), contacts=mean(column(w, "contacts")),
                 wall_per_sim_s=(wall / simt if simt > 0 else float("nan")), npart=args.npart)
 
 
-def entrained_from_dump(d, slab=2.0, phi_min=0.05):
-    """Particles in the freeboard of the last dump of a run: scanning slabs of `slab` dv upward from the
-    floor, the bed ends at the first slab whose solids fraction is below phi_min; the particles above
-    that slab (more than `slab` dv above the bed top: not the rough surface) are entrained (thesis Fig. 4-2). Returns (count, bed top) or (nan, nan) without a dump."""
+def entrained_from_dump(d, eps_bed, slab=2.0):
+    """Particles in the freeboard of the last dump of a run (thesis Fig. 4-2): scanning slabs of `slab` dv
+    downward from the highest particle, the bed top is the top of the highest slab whose solids fraction
+    reaches half the bed's mean, phi_min = (1 - eps_bed) / 2; the particles more than one slab above it are
+    entrained. (A scan upward from the floor with a fixed phi_min, used before 22 Dec 2026, stopped at the
+    first dilute slab and counted a whole dilute bed above it as entrained.) Returns (count, bed top) or
+    (nan, nan) without a dump."""
     cols, atoms = read_last_dump(d)
     if not atoms:
         return float("nan"), float("nan")
@@ -208,15 +212,15 @@ def entrained_from_dump(d, slab=2.0, phi_min=0.05):
     dz = slab * P["dv"]
     vslab = P["W"] * P["D"] * dz
     vp = math.pi / 6 * P["dv"] ** 3
+    phi_min = 0.5 * max(0.0, 1.0 - eps_bed)
+    nslab = int(z[-1] / dz) + 1
+    counts = [0] * nslab
+    for x in z:
+        counts[min(nslab - 1, max(0, int(x / dz)))] += 1
     top = 0.0
-    k = 0
-    while True:
-        n = sum(1 for x in z if top <= x < top + dz)
-        if n * vp / vslab < phi_min:
-            break
-        top += dz
-        k += 1
-        if top > z[-1]:
+    for k in range(nslab - 1, -1, -1):
+        if counts[k] * vp / vslab >= phi_min:
+            top = (k + 1) * dz
             break
     return float(sum(1 for x in z if x >= top + dz)), top
 
