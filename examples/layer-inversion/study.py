@@ -60,7 +60,7 @@ def tool_forces(tool, law, u0s):
     """fluidbed-tool's homogeneous well-mixed bed: eps and force ratio at each U0, and U_inv."""
     base = [tool, "inversion", "--d-small", str(MIX["dS"]), "--rho-small", str(MIX["rhoS"]), "--d-large",
             str(MIX["dL"]), "--rho-large", str(MIX["rhoL"]), "--x-large", str(MIX["xL"]), "--rho-f",
-            str(MIX["rhof"]), "--mu", str(MIX["mu"]), "--law", law]
+            str(MIX["rhof"]), "--mu", str(MIX["mu"]), "--law", law.replace(";", ",")]
     rows = {}
     for u in u0s:
         out = subprocess.run(base + ["--force-ratio", "%.8g:%.8g:2" % (u, u * 1.000001)], check=True, capture_output=True,
@@ -73,8 +73,19 @@ def tool_forces(tool, law, u0s):
     return rows, res
 
 
+def deck_law(spec):
+    """A law as --laws gives it, NAME[:key=value,...] (fluidbed-tool's form), in fix fluidbed/drag's form:
+    NAME option key value ..."""
+    name, _, opts = spec.partition(":")
+    words = [name]
+    for kv in filter(None, opts.replace(";", ",").split(",")):
+        k, _, v = kv.partition("=")
+        words += ["option", k, v]
+    return " ".join(words)
+
+
 def run_dir(out, law, u0, tag=""):
-    return os.path.join(out, law, "U%05.2fcm%s" % (100 * u0, tag))
+    return os.path.join(out, law.replace(":", "_").replace("=", "-").replace(";", "_"), "U%05.2fcm%s" % (100 * u0, tag))
 
 
 def latest_restart(d):
@@ -124,7 +135,8 @@ def crossing(xs, ys, level):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--laws", default="rong2014")
+    p.add_argument("--laws", default="rong2014", help="drag laws separated by ',': NAME or NAME:key=value;key=value "
+                   "(fluidbed-tool's --law form with ';' between options, e.g. multi-nonspherical:cd-reynolds=mean)")
     p.add_argument("--u0", default=",".join("%g" % u for u in U0_DEFAULT), help="inlet velocities, m/s")
     p.add_argument("--nlarge", type=int, default=300, help="large particles (300: a bed ~15 mm tall at rest)")
     p.add_argument("--tend", type=float, default=0.03, help="simulated time per run, s")
@@ -193,7 +205,7 @@ def main():
             while pending and len(active) < a.jobs:
                 r = pending.pop(0)
                 os.makedirs(r["dir"], exist_ok=True)
-                v = dict(U0=r["U0"], law=r["law"], phi0="%.5f" % r["phi0"], nlarge=a.nlarge, dt=a.dt,
+                v = dict(U0=r["U0"], law=deck_law(r["law"]), phi0="%.5f" % r["phi0"], nlarge=a.nlarge, dt=a.dt,
                          every=a.every, nsteps=nsteps, nthermo=nthermo, nrestart=nrestart, outdir=r["dir"],
                          potdir=os.path.join(repo, "potentials"))
                 rs = latest_restart(r["dir"])
