@@ -542,6 +542,8 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     carry = os.path.join(here, "carry", os.path.basename(args.out))
     if args.save_carry:
+        if not args.no_carry:  # what carry/ holds and output/ lacks (a new machine) is kept, not dropped
+            fs.carry_restore(carry, args.out, log)
         files = fs.carry_save(args.out, carry)  # every poured bed: runs not started yet start from them
         log("carried %d files to %s (%.1f MB)" % (len(files), carry, sum(os.path.getsize(f) for f in files) / 1e6))
         return
