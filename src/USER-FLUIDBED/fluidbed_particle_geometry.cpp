@@ -74,20 +74,6 @@ void FluidbedParticleGeometry::geometry(int i, FluidbedParticleGeom &g)
   }
 }
 
-double FluidbedParticleGeometry::volume(int i) const
-{
-  geo::Ellipsoid e;
-  if (avec_ellipsoid_ && atom->ellipsoid[i] >= 0) {
-    const double *sh = avec_ellipsoid_->bonus[atom->ellipsoid[i]].shape;
-    e.semi = {sh[0], sh[1], sh[2]};
-  } else if (atom->radius_flag) {
-    e.semi = {atom->radius[i], atom->radius[i], atom->radius[i]};
-  } else {
-    return 0.0;
-  }
-  return geo::volume(e);
-}
-
 bool FluidbedParticleGeometry::shape(int i, geo::Ellipsoid &e, geo::Quat &q) const
 {
   q = {1.0, 0.0, 0.0, 0.0};
@@ -104,20 +90,24 @@ bool FluidbedParticleGeometry::shape(int i, geo::Ellipsoid &e, geo::Quat &q) con
   return false;
 }
 
+// the sizes below read the atom through shape(): 0 for a point particle
+double FluidbedParticleGeometry::volume(int i) const
+{
+  geo::Ellipsoid e;
+  geo::Quat q;
+  return shape(i, e, q) ? geo::volume(e) : 0.0;
+}
+
 double FluidbedParticleGeometry::smallest_semi_axis(int i) const
 {
-  if (avec_ellipsoid_ && atom->ellipsoid[i] >= 0) {
-    const double *sh = avec_ellipsoid_->bonus[atom->ellipsoid[i]].shape;
-    return std::min(sh[0], std::min(sh[1], sh[2]));
-  }
-  return atom->radius_flag ? atom->radius[i] : 0.0;
+  geo::Ellipsoid e;
+  geo::Quat q;
+  return shape(i, e, q) ? std::min(e.semi[0], std::min(e.semi[1], e.semi[2])) : 0.0;
 }
 
 double FluidbedParticleGeometry::bounding_radius(int i) const
 {
-  if (avec_ellipsoid_ && atom->ellipsoid[i] >= 0) {
-    const double *sh = avec_ellipsoid_->bonus[atom->ellipsoid[i]].shape;
-    return std::max(sh[0], std::max(sh[1], sh[2]));
-  }
-  return atom->radius_flag ? atom->radius[i] : 0.0;
+  geo::Ellipsoid e;
+  geo::Quat q;
+  return shape(i, e, q) ? std::max(e.semi[0], std::max(e.semi[1], e.semi[2])) : 0.0;
 }
