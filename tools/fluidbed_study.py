@@ -297,44 +297,42 @@ def _gz_copy(src, dst):
 
 
 def carry_save(out, carry, run_glob="AR*", run_files=CARRY_RUN_FILES, pour_glob="pour.*.check.*.restart",
-               bed_glob="packed.*.restart", bed_needed=None):
-    """Write out/'s unfinished state to carry/ (replacing what carry/ held). bed_needed(run_dir) names the
-    poured bed a run starts from (None: carry every poured bed). Returns the list of files written."""
+               bed_glob="packed.*.restart"):
+    """Write out/'s unfinished state to carry/ (replacing what carry/ held): the newest checkpoint and the text
+    files of every unfinished run, the newest checkpoint of every pour without its poured bed, and every poured
+    bed (runs not started yet start from them). Returns the list of files written."""
     if os.path.isdir(carry):
         shutil.rmtree(carry)
-    written, beds = [], set()
+    written = []
+
+    def carry_gz(src, sub=""):
+        dst = os.path.join(carry, sub, os.path.basename(src))
+        _gz_copy(src, dst)
+        written.append(dst + ".gz")
+
     for d in sorted(glob.glob(os.path.join(out, run_glob))):
         if not os.path.isdir(d) or os.path.exists(os.path.join(d, "DONE")):
             continue
+        sub = os.path.basename(d)
         ck = latest_checkpoint(d)
-        sub = os.path.join(carry, os.path.basename(d))
         if ck:
-            _gz_copy(ck, os.path.join(sub, os.path.basename(ck)))
-            written.append(os.path.join(sub, os.path.basename(ck)) + ".gz")
+            carry_gz(ck, sub)
         for f in run_files:
             p = os.path.join(d, f)
             if os.path.exists(p):
-                os.makedirs(sub, exist_ok=True)
-                shutil.copy2(p, sub)
-                written.append(os.path.join(sub, f))
-        if bed_needed and not ck:
-            beds.add(bed_needed(d))
+                os.makedirs(os.path.join(carry, sub), exist_ok=True)
+                shutil.copy2(p, os.path.join(carry, sub))
+                written.append(os.path.join(carry, sub, f))
     poured = {os.path.basename(p) for p in glob.glob(os.path.join(out, bed_glob))}
-    pours = [p for p in glob.glob(os.path.join(out, pour_glob)) if os.path.getsize(p) > 0]
-    by_stem = {}
-    for p in pours:  # the newest checkpoint of each pour that has not finished
-        stem = os.path.basename(p).split(".check.")[0]
+    stems = {os.path.basename(p).split(".check.")[0] for p in glob.glob(os.path.join(out, pour_glob))}
+    for stem in sorted(stems):  # the newest checkpoint of each pour that has not finished
         if any(b.startswith(stem.replace("pour.", "packed.", 1) + ".") for b in poured):
             continue
-        if stem not in by_stem or os.path.getmtime(p) > os.path.getmtime(by_stem[stem]):
-            by_stem[stem] = p
-    for p in by_stem.values():
-        _gz_copy(p, os.path.join(carry, os.path.basename(p)))
-        written.append(os.path.join(carry, os.path.basename(p)) + ".gz")
-    for p in glob.glob(os.path.join(out, bed_glob)):
-        if bed_needed is None or os.path.basename(p) in beds:
-            _gz_copy(p, os.path.join(carry, os.path.basename(p)))
-            written.append(os.path.join(carry, os.path.basename(p)) + ".gz")
+        ck = latest_checkpoint(out, stem)
+        if ck:
+            carry_gz(ck)
+    for p in sorted(glob.glob(os.path.join(out, bed_glob))):
+        carry_gz(p)
     for p in glob.glob(os.path.join(out, "log.pour.*")):  # the pour logs go with the pours and beds
         if os.path.isdir(carry):
             shutil.copy2(p, carry)

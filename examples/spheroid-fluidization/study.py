@@ -112,9 +112,7 @@ def pour(args, ar):
     f = packed(out, ar, args.npart)
     if os.path.exists(f):
         return f
-    stem = "pour.AR%s.N%d.check" % (ar_label(ar), args.npart)
-    cks = [p for p in glob.glob(os.path.join(out, stem + ".*.restart")) if os.path.getsize(p) > 0]
-    ck = max(cks, key=os.path.getmtime) if cks else None
+    ck = fs.latest_checkpoint(out, "pour.AR%s.N%d" % (ar_label(ar), args.npart))
     nseg = len(glob.glob(os.path.join(out, "log.pour.AR%s.N%d*" % (ar_label(ar), args.npart))))
     logname = "log.pour.AR%s.N%d" % (ar_label(ar), args.npart) + (".part%d" % (nseg + 1) if ck and nseg else "")
     log("AR %s: pouring %d particles (in.pour)%s" % (ar_label(ar), args.npart, " from checkpoint " + ck if ck else ""))
