@@ -110,6 +110,11 @@ set_property(TARGET lmp PROPERTY SOURCES ${CMAKE_SOURCE_DIR}/src/lmp_main/fluidb
 # lammps target is defined (the LAMMPS subdirectory), else they would never reach the adapters
 set_source_files_properties(${FLUIDBED_STYLE_SOURCES} TARGET_DIRECTORY lammps
                             PROPERTIES COMPILE_OPTIONS "${FLUIDBED_WARNINGS}")
+# hypre for the pressure solve (cmake/FluidbedHypre.cmake): only the backend's source sees it
+include(${CMAKE_SOURCE_DIR}/cmake/FluidbedHypre.cmake)
+if(FLUIDBED_BUILTIN)
+  fluidbed_use_hypre(lammps ${FLUIDBED_PKG_DIR}/fluidbed_pressure_hypre.cpp)
+endif()
 # build lmp as part of "all" (the LAMMPS subdirectory itself is EXCLUDE_FROM_ALL: no install rules)
 add_custom_target(fluidbed_lmp ALL DEPENDS lmp)
 

@@ -9,8 +9,8 @@ is steady, and reduce the time series of the steady window to one row per (AR, U
   eps         bed voidage from the particles, 1 - V_s/(A h) with h = 2 <z> (Fig. 4-10),
   theta       mean orientation angle between the symmetry axis and z (Figs. 4-15, 4-16),
   theta_xz    the same for the axis projected on the x-z plane (last dump; spheres: a body axis),
-  entrained   particles more than 2 dv above the bed top in the last dump (the top: the first 2 dv
-              slab with a solids fraction below 0.05, scanning up from the floor; Fig. 4-2).
+  entrained   particles more than 2 dv above the bed top in the last dump (the top: the highest 2 dv
+              slab whose solids fraction reaches half the bed mean, scanning down from the top; Fig. 4-2).
 and per AR: U_mf (intersection of the packed-bed branch with dp/W = 1, see README "Methods"),
 U_tran = the U0 of the largest sd(dp/W) (Fig. 4-4), and the Richardson-Zaki U_e and n of the
 fluidized points (fluidbed-tool rz, Fig. 4-11).

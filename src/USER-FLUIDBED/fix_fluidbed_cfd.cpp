@@ -65,7 +65,7 @@ enum { A_Z, A_EPS, A_PTOT, A_PDYN, A_UZ, A_NCOLS };
 /* ---------------------------------------------------------------------- */
 
 FixFluidbedCFD::FixFluidbedCFD(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), halo_user(0), turbulence(0), coupled(nullptr), shapes(lmp, "Fix fluidbed/cfd"), every(1), u0_const(0.0), u0_var(nullptr), u0_ivar(-1), u0_now(0.0),
+    Fix(lmp, narg, arg), halo_user(0), use_hypre(0), turbulence(0), coupled(nullptr), shapes(lmp, "Fix fluidbed/cfd"), every(1), u0_const(0.0), u0_var(nullptr), u0_ivar(-1), u0_now(0.0),
     bed_threshold(0.99), last_solve_step(-1), floored(0), entrained(0.0),
     fluid_reaction{0.0, 0.0, 0.0}, warned_cfl(0), warned_visc(0), out_dp_dyn(0.0), out_bed_eps(1.0),
     vtk_every(0)

@@ -14,6 +14,7 @@ FixStyle(fluidbed/cfd,FixFluidbedCFD);
 
 #include "fix.h"
 #include "fluidbed_coupling.h"
+#include "fluidbed_pressure_hypre.h"
 #include "fluidbed_lammps_compat.h"
 #include "fluidbed_particle_geometry.h"
 #include "fluidbed_rank_error.h"
@@ -87,6 +88,10 @@ class FixFluidbedCFD : public Fix {
   fluidbed::fluid::FluidParams params;
   fluidbed::fluid::MappingParams mapping;
   std::unique_ptr<fluidbed::fluid::FluidSolver> solver;
+  // pressure solve by hypre (solver precond pfmg/smg; fluidbed_pressure_hypre.h) instead of the built-in CG
+  int use_hypre;
+  FluidbedHypreOptions hypre_opt;
+  std::string logged_pressure_solver;  // the last description written to the log
   int turbulence;  // 0 laminar, 1 k-epsilon
   fluidbed::fluid::KEpsilonParams kparams;
   std::unique_ptr<fluidbed::fluid::KEpsilon> kepsilon;

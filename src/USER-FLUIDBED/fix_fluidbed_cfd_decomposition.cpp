@@ -165,7 +165,18 @@ void FixFluidbedCFD::decompose(bool keep_state)
     block = fl::Block(grid, mine, hw);
     halo = std::make_shared<FluidbedMpiHalo>(block, nb, world);
     solver = std::make_unique<fl::FluidSolver>(block, params, halo);
+    if (use_hypre) {
+      const MPI_Comm comm_world = world;
+      const FluidbedHypreOptions opt = hypre_opt;
+      solver->set_pressure_backend([comm_world, opt](const fl::Block &b, std::shared_ptr<fl::HaloExchange>) {
+        return fluidbed_hypre_make(b, comm_world, opt);
+      });
+    }
     if (turbulence) kepsilon = std::make_unique<fl::KEpsilon>(block, kparams);
+    const std::string how = solver->prepare_pressure_solver();
+    if (how != logged_pressure_solver && comm->me == 0)
+      utils::logmesg(lmp, "Fix fluidbed/cfd {}: pressure solve by {}\n", id, how);
+    logged_pressure_solver = how;
   } catch (std::exception &e) {
     error->all(FLERR, "Fix fluidbed/cfd: cannot decompose the fluid grid over the subdomains: {}", e.what());
   }

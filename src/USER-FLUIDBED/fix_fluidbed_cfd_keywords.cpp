@@ -122,11 +122,21 @@ void FixFluidbedCFD::parse_keywords(int narg, char **arg, std::array<int, 3> &n,
         need(1);
         if (strcmp(arg[iarg], "precond") == 0) {
           const std::string pc = arg[iarg + 1];
+          use_hypre = 0;
           if (pc == "auto") params.precond = fl::Preconditioner::Auto;
           else if (pc == "cholesky") params.precond = fl::Preconditioner::Cholesky;
           else if (pc == "ic") params.precond = fl::Preconditioner::IncompleteCholesky;
           else if (pc == "jacobi") params.precond = fl::Preconditioner::Jacobi;
-          else error->all(FLERR, "Fix fluidbed/cfd: solver precond {} is unknown (auto, cholesky, ic or jacobi)", pc);
+          else if (pc == "pfmg" || pc == "pfmg/jacobi" || pc == "smg") {  // (fluidbed_pressure_hypre.h)
+            if (!fluidbed_hypre_available())
+              error->all(FLERR, "Fix fluidbed/cfd: solver precond {} needs a build with hypre (Debian libhypre-dev)", pc);
+            use_hypre = 1;
+            hypre_opt.cycle = pc == "smg" ? FluidbedHypreCycle::SMG : FluidbedHypreCycle::PFMG;
+            hypre_opt.relax = pc == "pfmg/jacobi" ? 1 : 0;
+          } else
+            error->all(FLERR,
+                       "Fix fluidbed/cfd: solver precond {} is unknown (auto, cholesky, ic, jacobi, pfmg, pfmg/jacobi or smg)",
+                       pc);
         } else {
           params.deflation = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
           if (params.deflation < 0)

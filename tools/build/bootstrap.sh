@@ -17,7 +17,7 @@ die()  { printf '[bootstrap] ERROR: %s\n' "$*" >&2; exit 1; }
 packages=(
   build-essential cmake ninja-build ccache pkg-config git xz-utils
   openmpi-bin libopenmpi-dev
-  libfftw3-dev libeigen3-dev
+  libfftw3-dev libeigen3-dev libhypre-dev
   libgtest-dev libgmock-dev libyaml-dev
   python3 python3-numpy python3-matplotlib
 )

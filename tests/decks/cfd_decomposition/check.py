@@ -5,7 +5,9 @@ A small 3-D liquid-fluidized bed (walls in x, periodic y; 8 x 4 x 30 cells, 600 
 for one coupling step (20 DEM steps) on processor layouts that cut the grid along the wall direction, the
 flow direction (the pressure solve couples across ranks) and both; with the 'divided' and the wide
 'kernel' mapping (ghost layers of several cells: particles deposit into cells owned by other ranks); and
-on a thin periodic y (one cell layer) split in y, where one rank owns no cell at all. Reference: 1 rank.
+on a thin periodic y (one cell layer) split in y, where one rank owns no cell at all; and with hypre's
+PFMG and SMG multigrid as the pressure solver (solver precond pfmg, pfmg/jacobi, smg), also after a
+balance (a new backend on the new decomposition). Reference: 1 rank with the built-in CG.
 
 Checks (the pressure solve runs to tol 1e-13, so the layouts differ only by the order of sums and the
 block-Jacobi preconditioner):
@@ -136,6 +138,12 @@ cases = [
     ("kernel_z4", "1 1 4", "kernel 0.003", 4),
     ("thin_y2", "1 2 1", "divided", 1),
     ("thin_x2y2", "2 2 1", "kernel 0.003", 1),
+    # hypre's structured multigrid (fluidbed_pressure_hypre.h): the same fluid as the built-in CG
+    ("pfmg", "1 1 1", "divided", 4, "precond pfmg"),
+    ("pfmg_x2z2", "2 1 2", "divided", 4, "precond pfmg"),
+    ("smg_z2", "1 1 2", "divided", 4, "precond smg"),
+    ("pfmg_thin_y2", "1 2 1", "divided", 1, "precond pfmg"),
+    ("pfmg_kernel_z4", "1 1 4", "kernel 0.003", 4, "precond pfmg/jacobi"),
 ]
 refs = {}
 iters = {}
@@ -147,13 +155,19 @@ for case in cases:
         refname = "ref_%s_ny%d" % (mapping.split()[0], ny)
         refs[key] = (refname, run(refname, "1 1 1", mapping=mapping, ny=ny)[0])
     refname, ref = refs[key]
-    th, _ = run(name, procs, mapping=mapping, ny=ny, solver=solver)
+    th, r = run(name, procs, mapping=mapping, ny=ny, solver=solver)
     iters[name] = th["f_cfd[6]"][-1]
+    if "pfmg" in solver or "smg" in solver:
+        want = "one SMG V-cycle" if "smg" in solver else "one PFMG V-cycle"
+        checks.true("(hypre " in r.log and want in r.log, "%s: the log names the hypre backend (%s)" % (name, want))
     checks.true(th["Step"][-1] == 20, "%s (%s): reached the first coupling step" % (name, procs))
     compare_thermo(th, ref, "%s vs 1 rank" % name)
     compare_fields("vtk.%s.20.vtk" % name, "vtk.%s.20.vtk" % refname, "%s vs 1 rank" % name)
     print("  %-12s processors %s: CG iterations %d (1 rank: %d)" % (name, procs, th["f_cfd[6]"][-1], ref["f_cfd[6]"][-1]))
 
+checks.true(0 < iters["pfmg"] <= 30 and 0 < iters["pfmg_x2z2"] <= 30,
+            "hypre PFMG-CG: a few iterations on 1 and 4 ranks (%d, %d; the tolerance is 1e-13)"
+            % (iters["pfmg"], iters["pfmg_x2z2"]))
 checks.true(iters["x2_ic"] < iters["x2_ic_nodefl"],
             "deflation reduces the CG iterations on 2 ranks (ic: %d with, %d without)" % (iters["x2_ic"], iters["x2_ic_nodefl"]))
 
@@ -165,6 +179,10 @@ bal, rb = run("balance_z2", "1 1 2", body=body_bal)
 checks.true("balance" in rb.log, "the balance command ran")
 compare_thermo(bal, ref_c, "after balance shift z (2 ranks) vs 1 rank continuous", rtol=1e-8)
 compare_fields("vtk.balance_z2.40.vtk", "vtk.cont1.40.vtk", "after balance shift z vs 1 rank", tol=1e-8)
+
+bal, rb = run("balance_z2_pfmg", "1 1 2", body=body_bal, solver="precond pfmg")
+compare_thermo(bal, ref_c, "hypre PFMG, after balance shift z (2 ranks) vs 1 rank continuous", rtol=1e-8)
+compare_fields("vtk.balance_z2_pfmg.40.vtk", "vtk.cont1.40.vtk", "hypre PFMG after balance shift z vs 1 rank", tol=1e-8)
 
 # ---- restarts across rank counts
 run("rs_write4", "2 1 2", body="run 20\nwrite_restart bed4.restart")

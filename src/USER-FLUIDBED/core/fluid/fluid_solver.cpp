@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace fluidbed::fluid {
 
@@ -241,8 +242,8 @@ void FluidSolver::pressure_rhs(double dt, double U0)
 // PCG (pressure_pcg.h) warm-started from the previous pressure.
 void FluidSolver::solve_pressure(StepReport &rep)
 {
-  if (!pcg_) pcg_ = std::make_shared<PressurePcg>(blk_, halo_, resolved_preconditioner(), par_.deflation);
-  PressurePcg &pcg = *pcg_;
+  prepare_pressure_solver();
+  PressureSystemSolver &pcg = *pcg_;
   const Grid &g = grid();
   const std::vector<std::size_t> &owned = blk_.owned_cells();
   const int n = int(owned.size());
@@ -269,7 +270,7 @@ void FluidSolver::solve_pressure(StepReport &rep)
     pcg.set_diagonal(m, diag);
   }
   pcg.factorize();
-  const PressurePcg::Result res = pcg.solve(b_, p, par_.tol, par_.maxiter);
+  const PressureSolveResult res = pcg.solve(b_, p, par_.tol, par_.maxiter);
   rep.iterations = res.iterations;
   rep.residual = res.residual;
   rep.converged = res.converged;
@@ -377,6 +378,21 @@ void FluidSolver::diagnostics(double dt, double U0, StepReport &rep) const
   rep.cfl = mx[1];
   rep.outflow = hx.sum(outflow);
   rep.inflow = U0 * Az * g.n[0] * g.n[1];
+}
+
+std::string FluidSolver::prepare_pressure_solver()
+{
+  if (!pcg_) {
+    if (backend_) pcg_ = backend_(blk_, halo_);
+    else pcg_ = std::make_shared<PressurePcg>(blk_, halo_, resolved_preconditioner(), par_.deflation);
+  }
+  return pcg_->describe();
+}
+
+void FluidSolver::set_pressure_backend(PressureBackendFactory factory)
+{
+  backend_ = std::move(factory);
+  pcg_.reset();
 }
 
 Preconditioner FluidSolver::resolved_preconditioner() const

@@ -47,6 +47,7 @@
 #include "block.h"
 #include "grid.h"
 #include "pressure_pcg.h"  // Preconditioner, kMaxCoarse
+#include "pressure_system.h"
 
 #include <array>
 #include <memory>
@@ -133,6 +134,11 @@ class FluidSolver {
   bool have_old_flux() const { return have_old_flux_; }
   // the preconditioner used for this block (Auto resolved)
   Preconditioner resolved_preconditioner() const;
+  // Solve the pressure system with backends made by `factory` instead of the built-in deflated PCG
+  // (pressure_system.h); takes effect at the next step (the current backend is dropped).
+  void set_pressure_backend(PressureBackendFactory factory);
+  // Make the pressure backend now instead of at the first step (collective), and say what it is.
+  std::string prepare_pressure_solver();
 
  private:
   Block blk_;
@@ -145,7 +151,8 @@ class FluidSolver {
   bool have_old_flux_ = false;
   std::vector<const std::vector<double> *> state_fields() const;
   // the pressure matrix and its preconditioner, kept between steps (made on the first step: collective)
-  std::shared_ptr<PressurePcg> pcg_;
+  std::shared_ptr<PressureSystemSolver> pcg_;
+  PressureBackendFactory backend_;  // empty: the built-in PressurePcg
 
   void init_fields();
   // the parts of step(), in order (fluid_solver.cpp; the numbers are those of the steps above)

@@ -86,16 +86,7 @@ PressurePcg::PressurePcg(const Block &blk, std::shared_ptr<HaloExchange> halo, P
   HaloExchange &hx = *pc.halo;
   const std::vector<std::size_t> &owned = pc.owned;
   const int n = int(owned.size());
-  pc.column.assign(blk.size(), -1);
-  for (int m = 0; m < n; m++) pc.column[owned[m]] = m;
-  for (std::size_t c = 0; c < blk.size(); c++) {
-    int ijk[3], w[3];
-    blk.coords(c, ijk);
-    bool ok = true;
-    for (int d = 0; d < 3 && ok; d++) ok = (w[d] = blk.wrap(d, ijk[d])) >= 0;
-    if (ok && !blk.owns(ijk[0], ijk[1], ijk[2]) && blk.owns(w[0], w[1], w[2]))
-      pc.column[c] = pc.column[blk.local(w[0], w[1], w[2])];  // a periodic image of an owned cell
-  }
+  pc.column = owned_rows_of_ext_cells(blk);
   pc.A.resize(n, n);
   pc.ghost_work.assign(blk.size(), 0.0);
   // coarse space: slabs of z-layers of every rank's block, numbered rank by rank
@@ -123,6 +114,17 @@ PressurePcg::PressurePcg(const Block &blk, std::shared_ptr<HaloExchange> halo, P
 }
 
 PressurePcg::~PressurePcg() = default;
+
+std::string PressurePcg::describe() const
+{
+  const State &pc = *st_;
+  std::string p = pc.kind == Preconditioner::Cholesky             ? "exact Cholesky"
+                  : pc.kind == Preconditioner::IncompleteCholesky ? "incomplete Cholesky"
+                                                                  : "Jacobi";
+  std::string s = "conjugate gradients (Eigen), " + p + " blocks";
+  if (pc.ncoarse) s += ", " + std::to_string(pc.ncoarse) + " deflation vectors";
+  return s;
+}
 
 int PressurePcg::row_of(std::size_t c) const { return st_->column[c]; }
 

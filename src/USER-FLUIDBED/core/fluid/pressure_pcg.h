@@ -11,9 +11,11 @@
 #pragma once
 
 #include "block.h"
+#include "pressure_system.h"
 
 #include <cstddef>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace fluidbed::fluid {
@@ -34,38 +36,24 @@ constexpr int kMaxCoarse = 128;
 // The preconditioner Auto stands for on a block owning the cells of box `owned` (others: themselves).
 Preconditioner resolve_preconditioner(Preconditioner p, const CellBox &owned);
 
-class PressurePcg {
+class PressurePcg : public PressureSystemSolver {
  public:
   // For the owned rows of block b with the (resolved) preconditioner kind and up to `deflation` coarse
   // vectors per rank (0: none; none either on one rank with the exact Cholesky preconditioner).
   // Collective: the ranks number their coarse vectors together.
   PressurePcg(const Block &b, std::shared_ptr<HaloExchange> halo, Preconditioner kind, int deflation);
-  ~PressurePcg();
+  ~PressurePcg() override;
   PressurePcg(const PressurePcg &) = delete;
   PressurePcg &operator=(const PressurePcg &) = delete;
 
-  // Owned row (index into the block's owned cells) of ext cell c: its own, or that of the owned cell it is
-  // a periodic image of; -1 for a cell owned by another rank.
-  int row_of(std::size_t c) const;
-
-  // Assembly of the matrix, row by row in increasing order: the off-diagonal couplings of a row, then its
-  // diagonal. A coupling of `row` to ext cell c (not the row's own cell) adds -coef at (row, row_of(c)), or
-  // to the product with the ghost value of c when another rank owns it.
-  void begin_assembly();
-  void add_coupling(int row, std::size_t c, double coef);
-  void set_diagonal(int row, double diag);
-  // Factorise the preconditioner and the coarse matrix of the assembled matrix (collective).
-  void factorize();
-
-  struct Result {
-    int iterations = 0;
-    double residual = 0.0;  // final relative residual ||b - A x|| / ||b||
-    bool converged = true;
-  };
-  // Solve A x = b to the relative residual tol in at most maxiter iterations, warm-started from x
-  // (collective). b and x are fields on the block's ext box; their owned cells are read, those of x
-  // written (x = 0 for b = 0). Throws std::runtime_error if the solution is not finite.
-  Result solve(const std::vector<double> &b, std::vector<double> &x, double tol, int maxiter);
+  // the PressureSystemSolver interface (pressure_system.h)
+  int row_of(std::size_t c) const override;
+  void begin_assembly() override;
+  void add_coupling(int row, std::size_t c, double coef) override;
+  void set_diagonal(int row, double diag) override;
+  void factorize() override;
+  Result solve(const std::vector<double> &b, std::vector<double> &x, double tol, int maxiter) override;
+  std::string describe() const override;
 
  private:
   struct State;
