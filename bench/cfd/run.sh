@@ -7,7 +7,8 @@
 #                             2: fluid-solve cost against grid size (n^3 cells, GRIDS="10 22 46 100")
 #                             3: 1 vs 2 ranks for the stage-2 case
 #   STEPS=5000 (part 1, 3), REPEAT=2, GRIDS, GSTEPS="20 10 4 2" (warm fluid steps per grid), PULSE=0,
-#   GNP="1 2" (ranks of part 2)
+#   GNP="1 2" (ranks of part 2), PRECONDS="ic pfmg" (pressure solvers of part 2, fix fluidbed/cfd "solver ...
+#   precond P"; the first is the base of the RATIO lines: "ic pfmg smg" compares the built-in CG with hypre's multigrid)
 # The stage-2 input needs a bed: examples/layer-inversion/output/bed.restart if present, else stage 1
 # is run once into bench/cfd/output (NLARGE=50, as the example).
 set -euo pipefail
@@ -17,7 +18,7 @@ lmp="${FLUIDBED_LMP:-$repo/build/lmp}"
 mpirun="${FLUIDBED_MPIRUN:-$repo/tools/build/mpirun.sh}"
 [ -x "$lmp" ] || "$repo/fluidbed" build
 np="${1:-1}"; steps="${STEPS:-5000}"; repeat="${REPEAT:-2}"; parts="${PARTS:-1 2 3}"
-grids=(${GRIDS:-10 22 46 100}); gsteps=(${GSTEPS:-20 10 4 2}); pulse="${PULSE:-0}"; gnps=(${GNP:-1 2})
+grids=(${GRIDS:-10 22 46 100}); gsteps=(${GSTEPS:-20 10 4 2}); pulse="${PULSE:-0}"; gnps=(${GNP:-1 2}); preconds=(${PRECONDS:-ic pfmg})
 out="$here/output"; mkdir -p "$out"; cd "$out"
 echo "# bench/cfd $(date -u '+%Y-%m-%d %H:%M UTC'), nproc $(nproc), load average $(cut -d' ' -f1-3 /proc/loadavg)"
 
@@ -71,29 +72,44 @@ fi
 if [[ " $parts " == *" 2 "* ]]; then
   echo
   echo "## 2. fluid solve against grid size: n^3 cells, 8 particles, one fluid step per DEM step, inlet pulse $pulse"
-  printf "%4s %8s %10s %12s %12s %8s %8s %12s %10s %12s\n" np cells cold_s warm_s/step us/cell-step cg_cold cg_warm maxRSS_MB/rk lammps_MB dRSS_B/cell
+  printf "%-12s %4s %8s %10s %12s %12s %8s %8s %12s %10s %12s\n" precond np cells cold_s warm_s/step us/cell-step cg_cold cg_warm maxRSS_MB/rk lammps_MB dRSS_B/cell
+  declare -A warmstep
+  for pcd in "${preconds[@]}"; do
+  tag="${pcd//\//_}"
   for gnp in "${gnps[@]}"; do
   prss=0; pc=0   # dRSS_B/cell: RSS growth (sum over ranks) per added cell from the previous grid (first row: RSS / cells)
   for i in "${!grids[@]}"; do
     n=${grids[$i]}; k=${gsteps[$i]:-2}
+    lg="log.grid$n.$gnp.$tag"
     # peak RSS of every rank (GNU time around each rank)
-    rm -f time.grid$n.$gnp.*
-    "$mpirun" "$gnp" bash -c 'exec /usr/bin/time -f "MAXRSS_KB %M" -o "time.grid'$n.$gnp'.$OMPI_COMM_WORLD_RANK" "$@"' _ \
-      "$lmp" -in "$here/in.bench-grid" -log "log.grid$n.$gnp" \
-      -var n "$n" -var nsteps "$k" -var pulse "$pulse" > /dev/null 2>&1 || { echo "grid $n np $gnp failed (log.grid$n.$gnp)" >&2; continue; }
-    lg="log.grid$n.$gnp"
+    rm -f time.grid$n.$gnp.$tag.*
+    "$mpirun" "$gnp" bash -c 'exec /usr/bin/time -f "MAXRSS_KB %M" -o "time.grid'$n.$gnp.$tag'.$OMPI_COMM_WORLD_RANK" "$@"' _ \
+      "$lmp" -in "$here/in.bench-grid" -log "$lg" \
+      -var n "$n" -var nsteps "$k" -var pulse "$pulse" -var precond "$pcd" > /dev/null 2>&1 || { echo "grid $n np $gnp precond $pcd failed ($lg)" >&2; continue; }
     cold=$(awk '/^Loop time of/ {print $4; exit}' "$lg")
     warm=$(awk '/^Loop time of/ {v=$4} END {print v}' "$lg")
-    rss=$(cat time.grid$n.$gnp.* | awk '/MAXRSS_KB/ {s += $2/1024; if ($2/1024 > m) m = $2/1024} END {print s, m}')
+    rss=$(cat time.grid$n.$gnp.$tag.* | awk '/MAXRSS_KB/ {s += $2/1024; if ($2/1024 > m) m = $2/1024} END {print s, m}')
     rsum=${rss% *}; rmax=${rss#* }
     lmem=$(awk '/^Per MPI rank memory allocation/ {v=$(NF-1)} END {print v}' "$lg")
     # CG iterations: thermo column 2 of the first step of the cold run and the last step of the warm run
     itc=$(awk 'NF==5 && $1==1 && $2 ~ /^[0-9]+$/ {print $2; exit}' "$lg")
     itw=$(awk 'NF==5 && $1 ~ /^[0-9]+$/ && $2 ~ /^[0-9]+$/ {v=$2} END {print v}' "$lg")
-    printf "%4d %8d %10.3f %12.4f %12.3f %8s %8s %12.1f %10s %12.0f\n" "$gnp" "$((n*n*n))" "$cold" "$(awk "BEGIN{print $warm/$k}")" \
+    ws=$(awk "BEGIN{print $warm/$k}"); warmstep["$gnp $n $pcd"]=$ws
+    printf "%-12s %4d %8d %10.3f %12.4f %12.3f %8s %8s %12.1f %10s %12.0f\n" "$pcd" "$gnp" "$((n*n*n))" "$cold" "$ws" \
       "$(awk "BEGIN{print 1e6*$warm/$k/($n*$n*$n)}")" "$itc" "$itw" "$rmax" "$lmem" "$(awk "BEGIN{print ($rsum-$prss)*1048576/($n*$n*$n-$pc)}")"
     prss=$rsum; pc=$((n*n*n))
   done
+  done
+  done
+  # ratios of the warm fluid step against the first solver of PRECONDS (the same run, the same machine)
+  base="${preconds[0]}"
+  for pcd in "${preconds[@]:1}"; do
+    for gnp in "${gnps[@]}"; do
+      for n in "${grids[@]}"; do
+        a="${warmstep["$gnp $n $base"]:-}"; b="${warmstep["$gnp $n $pcd"]:-}"
+        [ -n "$a" ] && [ -n "$b" ] && printf "RATIO fluid step %s / %s, np %d, %d cells = %.2f\n" "$base" "$pcd" "$gnp" "$((n*n*n))" "$(awk "BEGIN{print $a/$b}")"
+      done
+    done
   done
 fi
 

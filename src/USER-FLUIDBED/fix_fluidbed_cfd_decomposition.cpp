@@ -165,6 +165,13 @@ void FixFluidbedCFD::decompose(bool keep_state)
     block = fl::Block(grid, mine, hw);
     halo = std::make_shared<FluidbedMpiHalo>(block, nb, world);
     solver = std::make_unique<fl::FluidSolver>(block, params, halo);
+    // precond auto: hypre's PFMG for grids that are not thin, where it is ~10x faster than the built-in
+    // CG at 10^6 cells (bench/cfd/RESULTS.md); thin grids keep the exact Cholesky blocks
+    fl::CellBox whole;
+    whole.hi = grid.n;
+    if (params.precond == fl::Preconditioner::Auto && !use_hypre && fluidbed_hypre_available() &&
+        !fl::thin_cell_box(whole))
+      use_hypre = 2;  // (2: chosen by auto; the keyword sets 1)
     if (use_hypre) {
       const MPI_Comm comm_world = world;
       const FluidbedHypreOptions opt = hypre_opt;

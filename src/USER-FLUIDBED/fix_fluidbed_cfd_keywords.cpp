@@ -123,6 +123,7 @@ void FixFluidbedCFD::parse_keywords(int narg, char **arg, std::array<int, 3> &n,
         if (strcmp(arg[iarg], "precond") == 0) {
           const std::string pc = arg[iarg + 1];
           use_hypre = 0;
+          hypre_opt = FluidbedHypreOptions();
           if (pc == "auto") params.precond = fl::Preconditioner::Auto;
           else if (pc == "cholesky") params.precond = fl::Preconditioner::Cholesky;
           else if (pc == "ic") params.precond = fl::Preconditioner::IncompleteCholesky;

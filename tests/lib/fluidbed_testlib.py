@@ -177,6 +177,29 @@ def read_dump(path):
     return snaps
 
 
+def read_vtk(path):
+    """cell fields of a STRUCTURED_POINTS VTK file: name -> list of floats (vectors flattened)"""
+    fields, cur, want = {}, None, 0
+    with open(path) as f:
+        for line in f:
+            w = line.split()
+            if not w:
+                continue
+            if w[0] == "CELL_DATA":
+                n = int(w[1])
+            elif w[0] == "SCALARS":
+                cur, want = w[1], n
+                fields[cur] = []
+            elif w[0] == "VECTORS":
+                cur, want = w[1], 3 * n
+                fields[cur] = []
+            elif w[0] == "LOOKUP_TABLE":
+                continue
+            elif cur is not None and len(fields[cur]) < want:
+                fields[cur] += [float(x) for x in w]
+    return fields
+
+
 def read_thermo(log_text):
     """Return a list of runs; each a dict column -> list of floats (LAMMPS thermo blocks)."""
     runs = []

@@ -27,3 +27,15 @@ set_target_properties(fluidbed_drag PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OF
 target_sources(lammps PRIVATE ${USER-FLUIDBED_CORE_SOURCES})
 target_include_directories(lammps PRIVATE ${LAMMPS_SOURCE_DIR}/USER-FLUIDBED/core)
 target_link_libraries(lammps PRIVATE Eigen3::Eigen "$<LINK_LIBRARY:WHOLE_ARCHIVE,fluidbed_drag>")
+# Optional: hypre (Debian libhypre-dev) for fix fluidbed/cfd "solver ... precond pfmg|smg" (the
+# backend src/USER-FLUIDBED/fluidbed_pressure_hypre.cpp; only that file sees hypre's headers).
+find_path(FLUIDBED_HYPRE_INCLUDE_DIR HYPRE_struct_ls.h PATH_SUFFIXES hypre)
+find_library(FLUIDBED_HYPRE_LIBRARY NAMES HYPRE)
+if(FLUIDBED_HYPRE_INCLUDE_DIR AND FLUIDBED_HYPRE_LIBRARY)
+  set_property(SOURCE ${LAMMPS_SOURCE_DIR}/USER-FLUIDBED/fluidbed_pressure_hypre.cpp APPEND PROPERTY
+               COMPILE_DEFINITIONS FLUIDBED_HAVE_HYPRE=1)
+  set_property(SOURCE ${LAMMPS_SOURCE_DIR}/USER-FLUIDBED/fluidbed_pressure_hypre.cpp APPEND PROPERTY
+               INCLUDE_DIRECTORIES ${FLUIDBED_HYPRE_INCLUDE_DIR})
+  target_link_libraries(lammps PRIVATE ${FLUIDBED_HYPRE_LIBRARY})
+  message(STATUS "USER-FLUIDBED: hypre ${FLUIDBED_HYPRE_LIBRARY} (pressure solve: precond pfmg, smg)")
+endif()

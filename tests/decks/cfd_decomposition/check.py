@@ -26,7 +26,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "lib"))
-from fluidbed_testlib import Checks, deck_args, read_thermo, run_lmp  # noqa: E402
+from fluidbed_testlib import Checks, deck_args, read_thermo, read_vtk, run_lmp  # noqa: E402
 
 args = deck_args(__doc__)
 checks = Checks("cfd_decomposition.np%d" % args.np)
@@ -64,29 +64,6 @@ create_atoms 1 region start
 set type 1 diameter 0.002 density 2500
 displace_atoms all random 2.0e-4 2.0e-4 2.0e-4 4928459 units box"""
 COLS = ("f_cfd[1]", "f_cfd[2]", "f_cfd[3]", "f_cfd[9]", "f_cfd[12]", "f_drag[3]", "f_drag[6]")
-
-
-def read_vtk(path):
-    """cell fields of a STRUCTURED_POINTS VTK file: name -> list of floats (vectors flattened)"""
-    fields, cur, want = {}, None, 0
-    with open(path) as f:
-        for line in f:
-            w = line.split()
-            if not w:
-                continue
-            if w[0] == "CELL_DATA":
-                n = int(w[1])
-            elif w[0] == "SCALARS":
-                cur, want = w[1], n
-                fields[cur] = []
-            elif w[0] == "VECTORS":
-                cur, want = w[1], 3 * n
-                fields[cur] = []
-            elif w[0] == "LOOKUP_TABLE":
-                continue
-            elif cur is not None and len(fields[cur]) < want:
-                fields[cur] += [float(x) for x in w]
-    return fields
 
 
 def deck(name, procs, mapping="divided", ny=4, body="run 20", restart_in=None, solver=""):

@@ -14,13 +14,18 @@
 
 namespace fluidbed::fluid {
 
+bool thin_cell_box(const CellBox &box)
+{
+  std::array<std::size_t, 3> e;
+  for (int d = 0; d < 3; d++) e[d] = std::size_t(std::max(0, box.hi[d] - box.lo[d]));
+  std::sort(e.begin(), e.end());
+  return e[0] * e[1] <= kAutoCholeskyBand;
+}
+
 Preconditioner resolve_preconditioner(Preconditioner p, const CellBox &owned)
 {
   if (p != Preconditioner::Auto) return p;
-  std::array<std::size_t, 3> e;
-  for (int d = 0; d < 3; d++) e[d] = std::size_t(std::max(0, owned.hi[d] - owned.lo[d]));
-  std::sort(e.begin(), e.end());
-  return e[0] * e[1] <= kAutoCholeskyBand ? Preconditioner::Cholesky : Preconditioner::IncompleteCholesky;
+  return thin_cell_box(owned) ? Preconditioner::Cholesky : Preconditioner::IncompleteCholesky;
 }
 
 // the matrix and its preconditioner, kept between steps: the sparsity pattern never changes, so its

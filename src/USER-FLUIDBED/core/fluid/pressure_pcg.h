@@ -33,7 +33,11 @@ enum class Preconditioner { Auto, Cholesky, IncompleteCholesky, Jacobi };
 constexpr std::size_t kAutoCholeskyBand = 64;
 constexpr int kMaxCoarse = 128;
 
+// A thin box: its two smaller cell counts multiply to at most kAutoCholeskyBand (2-D grids and columns).
+bool thin_cell_box(const CellBox &box);
 // The preconditioner Auto stands for on a block owning the cells of box `owned` (others: themselves).
+// (In LAMMPS, a build with hypre solves grids that are not thin with hypre's PFMG instead: the fix
+// fluidbed/cfd adapter decides that on the whole grid, fluidbed_pressure_hypre.h.)
 Preconditioner resolve_preconditioner(Preconditioner p, const CellBox &owned);
 
 class PressurePcg : public PressureSystemSolver {
