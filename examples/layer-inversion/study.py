@@ -67,7 +67,7 @@ def tool_forces(tool, law, u0s):
                              text=True).stdout
         r = list(csv.DictReader(out.splitlines()))[0]
         rows[u] = {k: r[k] for k in r}
-    js = json.loads(subprocess.run(base + ["--measured", str(MEASURED)], check=True, capture_output=True,
+    js = json.loads(subprocess.run(base + (["--measured", str(MEASURED)] if MEASURED else []), check=True, capture_output=True,
                                    text=True).stdout)
     res = js["results"][0] if "results" in js else js
     return rows, res
@@ -150,12 +150,28 @@ def main():
                    help="created solids fraction = scale x that of the tool's homogeneous bed (protocol check)")
     p.add_argument("--tag", default="", help="suffix of the run directories (protocol / time-step checks)")
     p.add_argument("--out", default=os.path.join(here, "output", "study"))
+    p.add_argument("--size-ratio", type=float, default=0.0,
+                   help="d_L/d_S with d_L varied (thesis Fig. 3-9a/c; 0: the mixture's 4.03); nlarge is scaled by "
+                   "(778 um/d_L)^3 so that the bed keeps its solids volume")
+    p.add_argument("--density-ratio", type=float, default=0.0,
+                   help="(rho_L - rho_f)/(rho_S - rho_f) with rho_L varied (thesis Fig. 3-9b/d; 0: the mixture's 0.337)")
     p.add_argument("--ci", action="store_true", help="CI size: nlarge 24, U0 0.4/1.0/1.7 cm/s, 0.012 s")
     p.add_argument("--estimate", action="store_true", help="print the runs and the estimated wall time only")
     p.add_argument("--analyse", action="store_true", help="analyse what exists, run nothing")
     a = p.parse_args()
     if a.ci:
         a.nlarge, a.u0, a.tend, a.tskip, a.windows = 24, "0.004,0.010,0.017", 0.012, 0.004, 2
+    base_mixture = not (a.size_ratio or a.density_ratio)
+    if a.size_ratio:
+        d0 = MIX["dL"]
+        MIX["dL"] = a.size_ratio * MIX["dS"]
+        a.nlarge = max(1, int(round(a.nlarge * (d0 / MIX["dL"]) ** 3)))
+    if a.density_ratio:
+        MIX["rhoL"] = MIX["rhof"] + a.density_ratio * (MIX["rhoS"] - MIX["rhof"])
+    if not base_mixture:  # the thesis' and J&F's numbers are of mixture I only
+        global MEASURED
+        THESIS.clear()
+        MEASURED = None
     laws = [x for x in a.laws.split(",") if x]
     u0s = [float(x) for x in a.u0.split(",")]
     lmp = os.environ.get("FLUIDBED_LMP", os.path.join(repo, "build", "lmp"))
@@ -188,6 +204,9 @@ def main():
     todo.sort(key=lambda r: (laws.index(r["law"]), first.get(u0s.index(r["U0"]), 3 + u0s.index(r["U0"]))))
     cost = (nL + nS) * nsteps / RATE * a.np
     wall = cost * math.ceil(len(todo) / max(1, a.jobs)) / a.np
+    if not base_mixture:
+        print("[study] mixture I with d_L = %.4g um (size ratio %.3f), rho_L = %.1f kg/m3 (density ratio %.3f)" % (
+            1e6 * MIX["dL"], MIX["dL"] / MIX["dS"], MIX["rhoL"], (MIX["rhoL"] - MIX["rhof"]) / (MIX["rhoS"] - MIX["rhof"])))
     print("[study] Jean & Fan mixture I: %d large + %d small particles (bed ~%.1f mm at rest, solids 0.63), "
           "%d runs of %.3f s (%d steps of %.3g s, fluid every %d)" % (nL, nS, 1e3 * hrest, len(runs),
                                                                          nsteps * a.dt, nsteps, a.dt, a.every))
@@ -208,6 +227,8 @@ def main():
                 v = dict(U0=r["U0"], law=deck_law(r["law"]), phi0="%.5f" % r["phi0"], nlarge=a.nlarge, dt=a.dt,
                          every=a.every, nsteps=nsteps, nthermo=nthermo, nrestart=nrestart, outdir=r["dir"],
                          potdir=os.path.join(repo, "potentials"))
+                if not base_mixture:
+                    v["dl"], v["rhol"] = "%.6g" % MIX["dL"], "%.6g" % MIX["rhoL"]
                 rs = latest_restart(r["dir"])
                 if rs:
                     v["restart"], v["resume"] = rs, 1
@@ -323,11 +344,13 @@ def main():
             ax1.plot(u, [s["ratio_tool"] for s in sel], "k:", label="fluidbed-tool %s (homogeneous bed)" % law)
             ax2.plot(u, [1e3 * s["drift_SL"] for s in sel], "o-", ms=4, label=law)
         ax1.axhline(1.0, color="grey", lw=0.8)
-        ax1.axvline(100 * MEASURED, color="r", lw=0.8, ls="--", label="Jean & Fan 0.99 cm/s")
+        if MEASURED:
+            ax1.axvline(100 * MEASURED, color="r", lw=0.8, ls="--", label="Jean & Fan 0.99 cm/s")
         ax1.set_ylabel("particle-fluid force ratio L/S (-)")
         ax1.legend(fontsize=6)
         ax2.axhline(0.0, color="grey", lw=0.8)
-        ax2.axvline(100 * MEASURED, color="r", lw=0.8, ls="--")
+        if MEASURED:
+            ax2.axvline(100 * MEASURED, color="r", lw=0.8, ls="--")
         ax2.set_ylabel("$v_{z,S} - v_{z,L}$ (mm/s)")
         ax2.set_xlabel("$U_0$ (cm/s)")
         ax2.legend(fontsize=6)
