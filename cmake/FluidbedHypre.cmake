@@ -3,7 +3,7 @@
 #
 #   FLUIDBED_HYPRE = AUTO (default: use hypre if found) | ON (required) | OFF
 #
-# fluidbed_use_hypre(<target> <directory of the target> <source file>) compiles the backend with hypre
+# fluidbed_use_hypre(<target> <source file>) compiles the backend with hypre
 # and links the library. Only that one source file gets the define and the include path, so the compile
 # lines of every other object (LAMMPS' own: their ccache hits) stay the same with or without hypre.
 set(FLUIDBED_HYPRE AUTO CACHE STRING "hypre pressure-solver backend: AUTO, ON or OFF")
