@@ -317,12 +317,11 @@ def carry_save(out, carry, run_glob="AR*", run_files=CARRY_RUN_FILES, pour_glob=
         ck = latest_checkpoint(d)
         if ck:
             carry_gz(ck, sub)
-        for f in run_files:
-            p = os.path.join(d, f)
-            if os.path.exists(p):
+        for f in run_files:  # names, or glob patterns (run.profile.*.txt: one file per chunk)
+            for p in sorted(glob.glob(os.path.join(d, f))):
                 os.makedirs(os.path.join(carry, sub), exist_ok=True)
                 shutil.copy2(p, os.path.join(carry, sub))
-                written.append(os.path.join(carry, sub, f))
+                written.append(os.path.join(carry, sub, os.path.basename(p)))
     poured = {os.path.basename(p) for p in glob.glob(os.path.join(out, bed_glob))}
     stems = {os.path.basename(p).split(".check.")[0] for p in glob.glob(os.path.join(out, pour_glob))}
     for stem in sorted(stems):  # the newest checkpoint of each pour that has not finished
@@ -336,6 +335,29 @@ def carry_save(out, carry, run_glob="AR*", run_files=CARRY_RUN_FILES, pour_glob=
     for p in glob.glob(os.path.join(out, "log.pour.*")):  # the pour logs go with the pours and beds
         if os.path.isdir(carry):
             shutil.copy2(p, carry)
+    return written
+
+
+def carry_save_finished(out, carry, run_glob="AR*", files=("run.series.txt", "wall.txt", "DONE"),
+                        globs=("run.profile.*.txt", "log.*"), last_dump="run.dump.*"):
+    """Add the finished runs of out/ to carry/ (after carry_save): their text files (series, profiles,
+    LAMMPS logs for the cost accounting, DONE) and their last dump (gzip; the snapshots), so that the
+    analysis of a new machine still has every run. Returns the list of files written."""
+    written = []
+    for d in sorted(glob.glob(os.path.join(out, run_glob))):
+        if not (os.path.isdir(d) and os.path.exists(os.path.join(d, "DONE"))):
+            continue
+        sub = os.path.join(carry, os.path.basename(d))
+        os.makedirs(sub, exist_ok=True)
+        for p in [os.path.join(d, f) for f in files] + [q for g in globs for q in glob.glob(os.path.join(d, g))]:
+            if os.path.isfile(p):
+                shutil.copy2(p, sub)
+                written.append(os.path.join(sub, os.path.basename(p)))
+        dumps = [p for p in glob.glob(os.path.join(d, last_dump)) if p.rsplit(".", 1)[1].isdigit()]
+        if dumps:
+            last = max(dumps, key=lambda p: int(p.rsplit(".", 1)[1]))
+            _gz_copy(last, os.path.join(sub, os.path.basename(last)))
+            written.append(os.path.join(sub, os.path.basename(last)) + ".gz")
     return written
 
 

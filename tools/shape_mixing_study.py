@@ -409,6 +409,10 @@ def main(spec):
     ap.add_argument("--no-publish", action="store_true", help="do not copy CSV/plots/series to results/")
     ap.add_argument("--estimate", action="store_true")
     ap.add_argument("--ci", action="store_true")
+    ap.add_argument("--save-carry", action="store_true", help="write the unfinished runs' newest checkpoints, the "
+                    "finished runs' series, logs and last dumps and the poured beds to carry/<mode>/ (committed) and "
+                    "stop: the next study.py on another machine restores them and continues")
+    ap.add_argument("--no-carry", action="store_true", help="do not restore carry/<mode>/ into the output directory")
     args = ap.parse_args()
     log = fs.make_logger(spec.name)
     if args.ci:
@@ -425,6 +429,14 @@ def main(spec):
     args.out = os.path.abspath(args.out or os.path.join(spec.here, "output", "full" if args.npart == 6000 else
                                                         "N%d" % args.npart))
     os.makedirs(args.out, exist_ok=True)
+    carry = os.path.join(spec.here, "carry", os.path.basename(args.out))
+    if not args.no_carry and not args.ci:  # a new machine: what the last one carried (fluidbed_study.carry_*)
+        fs.carry_restore(carry, args.out, log)
+    if args.save_carry:
+        files = fs.carry_save(args.out, carry, run_files=("run.series.txt", "wall.txt", "run.profile.*.txt", "log.*"))
+        files += fs.carry_save_finished(args.out, carry)
+        log("carried %d files to %s (%.1f MB)" % (len(files), carry, sum(os.path.getsize(f) for f in files) / 1e6))
+        return
     if args.estimate:
         estimate(args, spec, log)
         return
