@@ -4,7 +4,9 @@ another machine. On a synthetic output directory (made here, bytes chosen here):
 its newest checkpoint (the older one is left out) and its text files; a finished run (DONE) and the
 checkpoints of a finished pour are not carried; an unfinished pour's newest checkpoint and the poured beds
 are; restore into an empty directory gives back the same bytes (restart files travel gzip-compressed), and
-a restore into a directory that has a file or a finished run leaves them alone."""
+a restore into a directory that has a file or a finished run leaves them alone. The shape-mixing form
+(carry_save with glob run files, carry_save_finished) carries the per-chunk profiles of an unfinished run
+and the text files and last dump of a finished one."""
 import os
 import sys
 import tempfile
@@ -84,5 +86,35 @@ with tempfile.TemporaryDirectory() as tmp:
     checks.true(not os.path.exists(os.path.join(done_dir, "AR1.0.U0.100", "run.check.b.restart")),
                 "a run finished on this machine is left alone")
     checks.true(fs.carry_restore(os.path.join(tmp, "none"), back) == 0, "no carry directory: nothing restored")
+
+    # the shape-mixing form: run files as glob patterns, and the finished runs' text files and last dump
+    out2, carry2, back2 = (os.path.join(tmp, d) for d in ("out2", "carry2", "back2"))
+    prof = {"run.profile.0.txt": b"# p0\n", "run.profile.300.txt": b"# p300\n"}
+    for f, b in prof.items():
+        write(os.path.join(out2, "AR0.5.U2.400.mns.mixed", f), b)
+    write(os.path.join(out2, "AR0.5.U2.400.mns.mixed", "run.check.a.restart"), new_ck)
+    write(os.path.join(out2, "AR0.5.U2.400.mns.mixed", "run.series.txt"), series)
+    done_run = os.path.join(out2, "AR1.0.U2.400.mns.mixed")
+    dump_last, dump_old = b"ITEM: TIMESTEP\n700\n", b"ITEM: TIMESTEP\n50\n"
+    for f, b in (("run.series.txt", series), ("wall.txt", b"0 1 60\n"), ("DONE", b"steady True t 7\n"),
+                 ("log.123", b"Loop time\n"), ("run.profile.0.txt", b"# p\n"), ("run.dump.700", dump_last),
+                 ("run.dump.50", dump_old), ("run.check.end.restart", os.urandom(100))):
+        write(os.path.join(done_run, f), b)
+    w2 = fs.carry_save(out2, carry2, run_files=("run.series.txt", "run.profile.*.txt"))
+    w2 += fs.carry_save_finished(out2, carry2)
+    names = sorted(os.path.relpath(w, carry2) for w in w2)
+    want = sorted(["AR0.5.U2.400.mns.mixed/run.check.a.restart.gz", "AR0.5.U2.400.mns.mixed/run.series.txt",
+                   "AR0.5.U2.400.mns.mixed/run.profile.0.txt", "AR0.5.U2.400.mns.mixed/run.profile.300.txt",
+                   "AR1.0.U2.400.mns.mixed/run.series.txt", "AR1.0.U2.400.mns.mixed/wall.txt",
+                   "AR1.0.U2.400.mns.mixed/DONE", "AR1.0.U2.400.mns.mixed/log.123",
+                   "AR1.0.U2.400.mns.mixed/run.profile.0.txt", "AR1.0.U2.400.mns.mixed/run.dump.700.gz"])
+    checks.true(names == want, "glob run files and the finished run's text files and last dump only: %s (want %s)"
+                % (names, want))
+    fs.carry_restore(carry2, back2, log=lambda m: None)
+    checks.true(read(os.path.join(back2, "AR1.0.U2.400.mns.mixed", "run.dump.700")) == dump_last and
+                os.path.exists(os.path.join(back2, "AR1.0.U2.400.mns.mixed", "DONE")),
+                "a finished run comes back with its DONE and its last dump, byte for byte")
+    checks.true(read(os.path.join(back2, "AR0.5.U2.400.mns.mixed", "run.profile.300.txt")) == prof["run.profile.300.txt"],
+                "the per-chunk profiles of an unfinished run come back")
 
 sys.exit(checks.report())
