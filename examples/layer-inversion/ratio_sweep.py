@@ -99,6 +99,11 @@ def main():
         print("[ratios] %s %.3f: U_inv %s +- %s cm/s (CFD-DEM, force ratio = 1), tool %s cm/s" % (
             kind, r, cm(row["U_inv_m_s"]), cm(row["U_inv_halfrange_m_s"]), cm(row["U_inv_tool_m_s"])), flush=True)
 
+    # mixture I is the base of both sweeps: its run (the size case 4.03) is also the density case 0.337
+    for x in [x for x in rows if x["kind"] == "size" and abs(x["ratio"] - BASE_SIZE) < 1e-9]:
+        rows.append(dict(x, kind="density", ratio=BASE_DENSITY))
+        force += [dict(f, kind="density", ratio=BASE_DENSITY) for f in force if f["kind"] == "size" and f["ratio"] == x["ratio"]]
+    rows.sort(key=lambda x: (x["kind"] != "size", x["ratio"]))
     os.makedirs(out, exist_ok=True)
     for fname, data in (("ratio_sweep.csv", rows), ("ratio_sweep_force.csv", force)):
         if data:
