@@ -14,9 +14,10 @@ np="${NP:-1}"
 steps="${STEPS:-2000}"
 repeat="${REPEAT:-3}"
 out="$here/output"
-mkdir -p "$out"
+mkdir -p "$out" "$out/li"
 chute_dir="$(ls -d "$repo"/.cache/lammps-src-2025/bench 2>/dev/null || ls -d "$repo"/.cache/lammps-src/bench)"
 sf="$repo/examples/spheroid-fluidization"
+gs="$repo/examples/gas-shape-mixing"
 # the quick-mode poured beds of the spheroid study (poured here if the study has not made them)
 for ar in 1.0 0.28; do
   bed="$sf/output/N1125/packed.AR$ar.N1125.restart"
@@ -46,21 +47,39 @@ for r in $(seq 1 "$repeat"); do
         -var potdir "$repo/potentials" -var outdir "$out" -var label bench.AR$ar -var ndump 1000000 -var ncheck 1000000
       rm -f "$out"/bench.AR$ar.*
     done
+    # gas shape mixing (thesis Ch. 5), the quick-mode poured beds (2000 particles), 2.4 m/s from rest
+    for ar in 1.0 0.5; do
+      bed="$gs/output/N2000/packed.segregated.AR$ar.N2000.restart"
+      [ -f "$bed" ] || continue
+      run_case "gas-shape-mixing.AR$ar" 2000 1e-5 "$out" -in "$gs/in.fluidize" -var start "$bed" -var U0 2.4 \
+        -var tend $(awk "BEGIN{print $steps*1e-5}") -var potdir "$repo/potentials" -var outdir "$out" -var label gas.AR$ar \
+        -var drag multi-nonspherical -var dragopt "" -var sample 0.018 -var gasdeck "$gs/in.fluidize" \
+        -var ndump 1000000 -var ncheck 1000000 -var nprof 1500000
+      rm -f "$out"/gas.AR$ar.*
+    done
+    # layer inversion (thesis Ch. 3), the force-ratio measure's quick bed (100 large + 7096 small), 1.0 cm/s
+    run_case layer-inversion.force-ratio 7196 4.455e-6 "$out" -in "$repo/examples/layer-inversion/in.force-ratio" \
+      -var U0 0.010 -var phi0 0.23 -var nlarge 100 -var nsteps $(( (steps / 220 + 1) * 220 )) -var nthermo 220 \
+      -var nrestart 1000000 -var outdir "$out/li" -var potdir "$repo/potentials"
   )
 done
 printf "%-32s %8s %10s %14s %12s %16s\n" input atoms steps "loop s" "Mp-steps/s" "wall s / sim s"
 chute_rate=""
-for name in chute spheroid-fluidization.AR1.0 spheroid-fluidization.AR0.28; do
+names="chute spheroid-fluidization.AR1.0 spheroid-fluidization.AR0.28 gas-shape-mixing.AR1.0 gas-shape-mixing.AR0.5 layer-inversion.force-ratio"
+for name in $names; do
+  [ -n "${meta[$name]:-}" ] || continue
   read -r atoms dt <<< "${meta[$name]}"
-  n=$steps; [ "$name" = chute ] && n=100
+  n=$steps; [ "$name" = chute ] && n=100; [ "$name" = layer-inversion.force-ratio ] && n=$(( (steps / 220 + 1) * 220 ))
   rate=$(awk "BEGIN{printf \"%.4g\", $atoms*$n/${best[$name]}/1e6/$np}")
   [ "$name" = chute ] && chute_rate=$rate
   printf "%-32s %8s %10s %14s %12s %16s\n" "$name" "$atoms" "$n" "${best[$name]}" "$rate" \
     "$(awk "BEGIN{printf \"%.4g\", ${best[$name]}/($n*$dt)}")"
 done
 echo "ratios (particle-steps per second per core, study / chute):"
-for name in spheroid-fluidization.AR1.0 spheroid-fluidization.AR0.28; do
+for name in $names; do
+  [ "$name" != chute ] && [ -n "${meta[$name]:-}" ] || continue
   read -r atoms dt <<< "${meta[$name]}"
-  awk "BEGIN{printf \"  %-30s %.3f\n\", \"$name\", ($atoms*$steps/${best[$name]}/1e6/$np)/$chute_rate}"
+  n=$steps; [ "$name" = layer-inversion.force-ratio ] && n=$(( (steps / 220 + 1) * 220 ))
+  awk "BEGIN{printf \"  %-30s %.3f\n\", \"$name\", ($atoms*$n/${best[$name]}/1e6/$np)/$chute_rate}"
 done
 echo "NP=$np STEPS=$steps REPEAT=$repeat load: $(cut -d' ' -f1-3 /proc/loadavg) $(date -u +%Y-%m-%dT%H:%MZ)"
