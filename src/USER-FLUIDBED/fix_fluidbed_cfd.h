@@ -88,7 +88,8 @@ class FixFluidbedCFD : public Fix {
   fluidbed::fluid::FluidParams params;
   fluidbed::fluid::MappingParams mapping;
   std::unique_ptr<fluidbed::fluid::FluidSolver> solver;
-  // pressure solve by hypre (solver precond pfmg/smg; fluidbed_pressure_hypre.h) instead of the built-in CG
+  // pressure solve by hypre asked for by the keyword (solver precond pfmg/smg; fluidbed_pressure_hypre.h);
+  // precond auto also takes it on grids that are not thin (decompose)
   int use_hypre;
   FluidbedHypreOptions hypre_opt;
   std::string logged_pressure_solver;  // the last description written to the log

@@ -169,10 +169,9 @@ void FixFluidbedCFD::decompose(bool keep_state)
     // CG at 10^6 cells (bench/cfd/RESULTS.md); thin grids keep the exact Cholesky blocks
     fl::CellBox whole;
     whole.hi = grid.n;
-    if (params.precond == fl::Preconditioner::Auto && !use_hypre && fluidbed_hypre_available() &&
-        !fl::thin_cell_box(whole))
-      use_hypre = 2;  // (2: chosen by auto; the keyword sets 1)
-    if (use_hypre) {
+    const bool by_hypre = use_hypre || (params.precond == fl::Preconditioner::Auto && fluidbed_hypre_available() &&
+                                        !fl::thin_cell_box(whole));
+    if (by_hypre) {
       const MPI_Comm comm_world = world;
       const FluidbedHypreOptions opt = hypre_opt;
       solver->set_pressure_backend([comm_world, opt](const fl::Block &b, std::shared_ptr<fl::HaloExchange>) {

@@ -145,7 +145,7 @@ class HyprePressure final : public fl::PressureSystemSolver {
             "StructMatrixSetBoxValues");
     }
     check(HYPRE_StructMatrixAssemble(A_), "StructMatrixAssemble");
-    need_setup_ = true;  // the multigrid hierarchy is built in solve(): hypre's setup takes b and x
+    // the multigrid hierarchy of the new matrix is built in solve(): hypre's setup takes b and x
   }
 
   Result solve(const std::vector<double> &bfield, std::vector<double> &p, double tol, int maxiter) override
@@ -161,12 +161,10 @@ class HyprePressure final : public fl::PressureSystemSolver {
     }
     set_vector(bv_, bfield);
     set_vector(xv_, p);
-    if (need_setup_ || tol != tol_ || maxiter != maxiter_) {
-      destroy_solver();
-      make_solver(tol, maxiter);
-      check(HYPRE_StructPCGSetup(solver_, A_, bv_, xv_), "StructPCGSetup");
-      need_setup_ = false;
-    }
+    // one solve per assembled matrix (FluidSolver::solve_pressure): a fresh solver and hierarchy each time
+    destroy_solver();
+    make_solver(tol, maxiter);
+    check(HYPRE_StructPCGSetup(solver_, A_, bv_, xv_), "StructPCGSetup");
     const HYPRE_Int err = HYPRE_StructPCGSolve(solver_, A_, bv_, xv_);
     // a solve that stops at maxiter raises HYPRE_ERROR_CONV: reported through `converged`, not thrown
     if (err && !(err & HYPRE_ERROR_CONV)) check(err, "StructPCGSolve");
@@ -217,9 +215,6 @@ class HyprePressure final : public fl::PressureSystemSolver {
   HYPRE_StructVector bv_ = nullptr, xv_ = nullptr;
   HYPRE_StructSolver solver_ = nullptr, precond_ = nullptr;
   std::vector<double> values_, work_;
-  bool need_setup_ = true;
-  double tol_ = -1.0;
-  int maxiter_ = -1;
 
   void set_vector(HYPRE_StructVector v, const std::vector<double> &field)
   {
@@ -261,8 +256,6 @@ class HyprePressure final : public fl::PressureSystemSolver {
       HYPRE_StructPFMGSetSkipRelax(precond_, 0);
       HYPRE_StructPCGSetPrecond(solver_, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, precond_);
     }
-    tol_ = tol;
-    maxiter_ = maxiter;
   }
 
   void destroy_solver()

@@ -46,7 +46,7 @@ class PressureSystemSolver {
   // (collective). b and x are fields on the block's ext box; their owned cells are read, those of x
   // written (x = 0 for b = 0). Throws std::runtime_error if the solution is not finite.
   virtual Result solve(const std::vector<double> &b, std::vector<double> &x, double tol, int maxiter) = 0;
-  // what solves the system, for the log (e.g. "deflated PCG, incomplete Cholesky blocks")
+  // what solves the system, for the log (e.g. "conjugate gradients (Eigen), incomplete Cholesky blocks")
   virtual std::string describe() const = 0;
 };
 
