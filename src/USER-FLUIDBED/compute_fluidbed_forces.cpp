@@ -34,7 +34,7 @@ static const char *const STYLE = "Compute fluidbed/forces";
 static bool is_keyword(const char *a)
 {
   return strcmp(a, "species") == 0 || strcmp(a, "walls") == 0 || strcmp(a, "gravity") == 0 ||
-      strcmp(a, "ratio") == 0;
+      strcmp(a, "ratio") == 0 || strcmp(a, "empty") == 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -56,6 +56,8 @@ ComputeFluidbedForces::ComputeFluidbedForces(LAMMPS *lmp, int narg, char **arg) 
     const std::string kw = arg[iarg];
     if (kw == "species") {
       iarg = species.parse(narg, arg, iarg, is_keyword);
+    } else if (kw == "empty") {
+      iarg = species.parse_empty(narg, arg, iarg);
     } else if (kw == "walls") {
       walls_given = true;
       wall_ids.clear();

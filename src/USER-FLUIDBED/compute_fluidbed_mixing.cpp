@@ -24,7 +24,8 @@ using namespace LAMMPS_NS;
 // the keywords of the command (the end of a species list)
 static bool is_keyword(const char *w)
 {
-  return strcmp(w, "species") == 0 || strcmp(w, "nmin") == 0 || strcmp(w, "npart") == 0;
+  return strcmp(w, "species") == 0 || strcmp(w, "nmin") == 0 || strcmp(w, "npart") == 0 ||
+      strcmp(w, "empty") == 0;
 }
 
 ComputeFluidbedMixing::ComputeFluidbedMixing(LAMMPS *lmp, int narg, char **arg) :
@@ -44,6 +45,8 @@ ComputeFluidbedMixing::ComputeFluidbedMixing(LAMMPS *lmp, int narg, char **arg) 
     const std::string kw = arg[iarg];
     if (kw == "species") {
       iarg = species.parse(narg, arg, iarg, is_keyword);
+    } else if (kw == "empty") {
+      iarg = species.parse_empty(narg, arg, iarg);
     } else if (kw == "nmin") {
       if (iarg + 2 > narg) error->all(FLERR, "Compute fluidbed/mixing: missing value for 'nmin'");
       options.min_count = utils::numeric(FLERR, arg[iarg + 1], false, lmp);

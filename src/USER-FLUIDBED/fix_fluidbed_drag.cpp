@@ -64,8 +64,10 @@ FixFluidbedDrag::FixFluidbedDrag(LAMMPS *lmp, int narg, char **arg) :
     } else if (kw == "species") {
       iarg = species.parse(narg, arg, iarg, [](const char *w) {
         return strcmp(w, "option") == 0 || strcmp(w, "species") == 0 || strcmp(w, "update") == 0 ||
-            strcmp(w, "uncoupled") == 0;
+            strcmp(w, "uncoupled") == 0 || strcmp(w, "empty") == 0;
       });
+    } else if (kw == "empty") {
+      iarg = species.parse_empty(narg, arg, iarg);
     } else if (kw == "update") {
       if (iarg + 1 >= narg) error->all(FLERR, "Fix fluidbed/drag: update needs 'coupling' or 'every'");
       const std::string u = arg[iarg + 1];

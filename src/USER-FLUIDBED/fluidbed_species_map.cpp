@@ -6,6 +6,7 @@
 #include "fluidbed_species_map.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "group.h"
 #include "utils.h"
@@ -134,6 +135,16 @@ std::string FluidbedSpeciesMap::describe(int s) const
   return fmt::format("{} {}", by_group_ ? "group" : "atom type", names_[s]);
 }
 
+int FluidbedSpeciesMap::parse_empty(int narg, char **arg, int iarg)
+{
+  if (iarg + 1 >= narg) error->all(FLERR, "{}: empty needs a value: error or warn", prefix_);
+  const std::string v = arg[iarg + 1];
+  if (v == "error") empty_warn_ = false;
+  else if (v == "warn") empty_warn_ = true;
+  else error->all(FLERR, "{}: empty {} must be 'error' or 'warn'", prefix_, v);
+  return iarg + 2;
+}
+
 void FluidbedSpeciesMap::check_populated(int groupbit, const char *groupname) const
 {
   const int ns = count();
@@ -144,10 +155,15 @@ void FluidbedSpeciesMap::check_populated(int groupbit, const char *groupname) co
     if (s >= 0) n[s] += 1.0;
   }
   MPI_Allreduce(n.data(), all.data(), ns, MPI_DOUBLE, MPI_SUM, world);
-  for (int s = 0; s < ns; s++)
-    if (all[s] == 0.0)
+  for (int s = 0; s < ns; s++) {
+    if (all[s] != 0.0) continue;
+    if (!empty_warn_)
       error->all(FLERR, "{}: species {} ({}) has no particles in group {}{}", prefix_, s + 1, describe(s), groupname,
-                 given_ ? "" : "; list the species with 'species types ...'");
+                 given_ ? "" : "; list the species with 'species types ...' (or 'empty warn')");
+    if (comm->me == 0)
+      error->warning(FLERR, "{}: species {} ({}) has no particles in group {} (empty warn: its sums are zero)",
+                     prefix_, s + 1, describe(s), groupname);
+  }
 }
 
 void FluidbedSpeciesMap::check_no_overlap(int groupbit) const

@@ -41,8 +41,15 @@ class FluidbedSpeciesMap : protected Pointers {
   bool in_two(int i, int s) const;                  // atom i (species s) is also in a later species group
   std::string describe(int s) const;                // "atom type 3" or "group big"
 
-  // init-time checks over the atoms of a style's group (collective): every species has particles in it,
-  // and (groups) no particle is in two species.
+  // Parse "empty error|warn" at arg[iarg] == "empty"; returns the index after it. What check_populated
+  // does with a species that has no particle: error (default: a mistyped type or group) or warn (a
+  // mono-component bed run with a binary deck, particles inserted later): the style then reports
+  // that species as empty (zero sums and means).
+  int parse_empty(int narg, char **arg, int iarg);
+  bool empty_allowed() const { return empty_warn_; }
+
+  // init-time checks over the atoms of a style's group (collective): every species has particles in it
+  // (or a warning with 'empty warn'), and (groups) no particle is in two species.
   void check_populated(int groupbit, const char *groupname) const;
   void check_no_overlap(int groupbit) const;
 
@@ -51,6 +58,7 @@ class FluidbedSpeciesMap : protected Pointers {
   Wording wording_;
   bool given_ = false;
   bool by_group_ = false;
+  bool empty_warn_ = false;
   std::vector<int> types_;         // species s = atom type types_[s]
   std::vector<int> type_species_;  // atom type -> species (-1: none), index 1..ntypes
   std::vector<int> groupbits_;     // species s = group with bitmask groupbits_[s]
