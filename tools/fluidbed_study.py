@@ -100,6 +100,53 @@ def sd(x):
     return math.sqrt(sum((v - m) ** 2 for v in x) / (len(x) - 1))
 
 
+def umf_from_curve(pts):
+    """U_mf: the packed-bed branch dp/W = a U + b U^2 (Ergun's form, least squares through the origin over the
+    points with dp/W < 0.9) meets the fluidized plateau dp/W = mean of the points with U0 above the first
+    point that reaches 0.97. None if either branch has fewer than 2 points."""
+    pts = sorted(pts)
+    fixed = [(u, y) for u, y in pts if y < 0.9]
+    first = next((u for u, y in pts if y >= 0.97), None)
+    if first is None or len(fixed) < 2:
+        return None
+    plateau = mean([y for u, y in pts if u >= first])
+    s11 = sum(u ** 2 for u, _ in fixed)
+    s12 = sum(u ** 3 for u, _ in fixed)
+    s22 = sum(u ** 4 for u, _ in fixed)
+    r1 = sum(u * y for u, y in fixed)
+    r2 = sum(u * u * y for u, y in fixed)
+    det = s11 * s22 - s12 * s12
+    a = (r1 * s22 - r2 * s12) / det
+    b = (s11 * r2 - s12 * r1) / det
+    if abs(b) < 1e-12:
+        return plateau / a
+    disc = a * a + 4 * b * plateau
+    if disc < 0:
+        return None
+    return (-a + math.sqrt(disc)) / (2 * b)
+
+
+def ergun_dpdz(u0, eps, d, mu, rho):
+    """Ergun (1952) pressure gradient, Pa/m, of a packed bed of voidage eps and particle diameter d at the
+    superficial velocity u0: 150 mu u0 (1 - eps)^2 / (eps^3 d^2) + 1.75 rho u0^2 (1 - eps) / (eps^3 d)."""
+    return 150 * mu * u0 * (1 - eps) ** 2 / (eps ** 3 * d * d) + 1.75 * rho * u0 * u0 * (1 - eps) / (eps ** 3 * d)
+
+
+def sphericity(ar):
+    """Wadell sphericity of a spheroid of aspect ratio ar (closed-form surface)."""
+    if abs(ar - 1) < 1e-12:
+        return 1.0
+    r = 1.0 / ar ** (1.0 / 3.0)  # equatorial radius of a volume-equivalent spheroid of unit equivalent radius
+    a = ar * r
+    if ar < 1:
+        e = math.sqrt(1 - a * a / (r * r))
+        S = 2 * math.pi * r * r * (1 + (1 - e * e) / e * math.atanh(e))
+    else:
+        e = math.sqrt(1 - r * r / (a * a))
+        S = 2 * math.pi * r * r * (1 + a / (r * e) * math.asin(e))
+    return 4 * math.pi / S
+
+
 def steady_by(series, name, tmin, window, tol, relative=False):
     """(steady, t): t >= tmin and the means of column `name` over the last two windows differ by at most tol
     (relative to the last mean with relative=True)."""

@@ -72,27 +72,31 @@ def run_dir(args, ar, u, drag, config):
     return os.path.join(args.out, "AR%s.U%.3f.%s.%s" % (fs.fmt_ar(ar), u, drag_parts(drag)[2], config))
 
 
-def pour(args, spec, ar, config, log):
-    f = packed(args, ar, config)
+def pour(args, spec, ar, config, log, x1=None):
+    """The poured bed of AR (the spheroids' aspect ratio) in configuration config, poured once. x1: the volume
+    fraction of spheres (None: the potentials file's 50/50; 1 or 0: a mono-component bed, named
+    packed.mono.AR<ar>.N<n>, with AR 1 for the spheres)."""
+    f = packed(args, ar, "mono" if x1 is not None else config)
+    tag = "%s.AR%s" % ("mono" if x1 is not None else config, fs.fmt_ar(ar))
     if os.path.exists(f):
         return f
-    log("AR %s %s: pouring %d particles (in.pour-binary)" % (fs.fmt_ar(ar), config, args.npart))
+    log("%s: pouring %d particles (in.pour-binary)" % (tag, args.npart))
     t0 = time.time()
-    lg = os.path.join(args.out, "log.pour.%s.AR%s.N%d" % (config, fs.fmt_ar(ar), args.npart))
+    lg = os.path.join(args.out, "log.pour.%s.N%d" % (tag, args.npart))
     cmd = fs.lmp_cmd(args.lmp, args.np) + [
         "-in", POUR, "-var", "pot", spec.pot, "-var", "AR2", fs.fmt_ar(ar), "-var", "config", config,
         "-var", "npart", str(args.npart), "-var", "potdir", os.path.join(repo, "potentials"),
         "-var", "outdir", args.out, "-var", "dtdem", str(args.dt), "-log", lg]
-    fs.run_once(cmd, args.out, "screen.pour.%s.AR%s" % (config, fs.fmt_ar(ar)))
-    log("AR %s %s: poured in %.0f s" % (fs.fmt_ar(ar), config, time.time() - t0))
+    if x1 is not None:
+        cmd += ["-var", "x1", "%g" % x1, "-var", "name", os.path.basename(f)[:-len(".restart")]]
+    fs.run_once(cmd, args.out, "screen.pour.%s" % tag)
+    log("%s: poured in %.0f s" % (tag, time.time() - t0))
     return f
 
 
-def fluidize(args, spec, ar, u, drag, config, log):
-    d = run_dir(args, ar, u, drag, config)
-    if os.path.exists(os.path.join(d, "DONE")):
-        return "done"
-    start = pour(args, spec, ar, config, log)
+def fluidize_cmd(args, spec, start, d, ar, u, drag):
+    """make_cmd(checkpoint, tend, logfile) of fluidbed_study.run_resumable: the example's in.fluidize on the
+    bed `start` at U = u with drag law `drag`, outputs in d."""
     law, dragopt, _ = drag_parts(drag)
 
     def make_cmd(ck, tend, logfile):
@@ -103,6 +107,15 @@ def fluidize(args, spec, ar, u, drag, config, log):
             "-var", "drag", law, "-var", "dragopt", dragopt, "-var", "sample", "%.6g" % sample_size(args, spec, ar),
             "-var", "ndump", str(args.ndump), "-var", "ncheck", str(args.ncheck), "-var", "nprof", str(args.nprof),
             "-var", "gasdeck", GASDECK, "-log", logfile]
+    return make_cmd
+
+
+def fluidize(args, spec, ar, u, drag, config, log):
+    d = run_dir(args, ar, u, drag, config)
+    if os.path.exists(os.path.join(d, "DONE")):
+        return "done"
+    start = pour(args, spec, ar, config, log)
+    make_cmd = fluidize_cmd(args, spec, start, d, ar, u, drag)
 
     def is_steady(s):
         return fs.steady_by(s, "M", args.tmin, args.window, args.steady)

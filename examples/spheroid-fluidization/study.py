@@ -39,7 +39,7 @@ here = os.path.dirname(os.path.abspath(__file__))
 repo = os.path.abspath(os.path.join(here, "..", ".."))
 sys.path.insert(0, os.path.join(repo, "tools"))
 import fluidbed_study as fs  # noqa: E402  (shared runner helpers: lmp command, series, statistics)
-from fluidbed_study import mean, sd  # noqa: E402
+from fluidbed_study import mean, sd, sphericity, umf_from_curve  # noqa: E402
 
 # thesis Table 4-2 (potentials/thesis-ch4-liquid-mono-spheroids.lmp)
 P = dict(rhop=2160.3, dv=9.525e-3, rhof=1000.0, mu=1.0e-3, W=0.127, D=4 * 9.525e-3, N=4500)
@@ -255,52 +255,9 @@ def angles_from_dump(d):
     return (a3 / n, axz / n) if n else (float("nan"), float("nan"))
 
 
-def umf_from_curve(pts):
-    """U_mf: the packed-bed branch dp/W = a U + b U^2 (Ergun's form, least squares through the origin over the
-    points with dp/W < 0.9) meets the fluidized plateau dp/W = mean of the points with U0 above the first
-    point that reaches 0.97. None if either branch has fewer than 2 points."""
-    pts = sorted(pts)
-    fixed = [(u, y) for u, y in pts if y < 0.9]
-    first = next((u for u, y in pts if y >= 0.97), None)
-    if first is None or len(fixed) < 2:
-        return None
-    plateau = mean([y for u, y in pts if u >= first])
-    s11 = sum(u ** 2 for u, _ in fixed)
-    s12 = sum(u ** 3 for u, _ in fixed)
-    s22 = sum(u ** 4 for u, _ in fixed)
-    r1 = sum(u * y for u, y in fixed)
-    r2 = sum(u * u * y for u, y in fixed)
-    det = s11 * s22 - s12 * s12
-    a = (r1 * s22 - r2 * s12) / det
-    b = (s11 * r2 - s12 * r1) / det
-    if abs(b) < 1e-12:
-        return plateau / a
-    disc = a * a + 4 * b * plateau
-    if disc < 0:
-        return None
-    return (-a + math.sqrt(disc)) / (2 * b)
-
-
 def ergun_dp(u0, eps, h, ar):
     """Ergun (1952) pressure drop over a packed bed of height h, with the sphericity correction d -> phi d_v."""
-    d = sphericity(ar) * P["dv"]
-    dpdz = 150 * P["mu"] * u0 * (1 - eps) ** 2 / (eps ** 3 * d * d) + 1.75 * P["rhof"] * u0 * u0 * (1 - eps) / (eps ** 3 * d)
-    return dpdz * h
-
-
-def sphericity(ar):
-    """Wadell sphericity of a spheroid of aspect ratio ar (closed-form surface)."""
-    if abs(ar - 1) < 1e-12:
-        return 1.0
-    r = 1.0 / ar ** (1.0 / 3.0)  # equatorial radius of a volume-equivalent spheroid of unit equivalent radius
-    a = ar * r
-    if ar < 1:
-        e = math.sqrt(1 - a * a / (r * r))
-        S = 2 * math.pi * r * r * (1 + (1 - e * e) / e * math.atanh(e))
-    else:
-        e = math.sqrt(1 - r * r / (a * a))
-        S = 2 * math.pi * r * r * (1 + a / (r * e) * math.asin(e))
-    return 4 * math.pi / S
+    return fs.ergun_dpdz(u0, eps, sphericity(ar) * P["dv"], P["mu"], P["rhof"]) * h
 
 
 def rz_fit(args, rows):
