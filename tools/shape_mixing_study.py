@@ -68,8 +68,13 @@ def packed(args, ar, config):
     return os.path.join(args.out, "packed.%s.AR%s.N%d.restart" % (config, fs.fmt_ar(ar), args.npart))
 
 
+DEFAULT_RAMP = 0.01  # in.fluidize's default ramp of U, s
+
+
 def run_dir(args, ar, u, drag, config):
-    return os.path.join(args.out, "AR%s.U%.3f.%s.%s" % (fs.fmt_ar(ar), u, drag_parts(drag)[2], config))
+    ramp = getattr(args, "ramp", DEFAULT_RAMP)
+    tag = "" if abs(ramp - DEFAULT_RAMP) < 1e-12 else ".ramp%g" % ramp
+    return os.path.join(args.out, "AR%s.U%.3f.%s.%s%s" % (fs.fmt_ar(ar), u, drag_parts(drag)[2], config, tag))
 
 
 def pour(args, spec, ar, config, log, x1=None):
@@ -106,7 +111,7 @@ def fluidize_cmd(args, spec, start, d, ar, u, drag):
             "-var", "label", "run", "-var", "dtdem", str(args.dt), "-var", "every", str(args.every),
             "-var", "drag", law, "-var", "dragopt", dragopt, "-var", "sample", "%.6g" % sample_size(args, spec, ar),
             "-var", "ndump", str(args.ndump), "-var", "ncheck", str(args.ncheck), "-var", "nprof", str(args.nprof),
-            "-var", "gasdeck", GASDECK, "-log", logfile]
+            "-var", "gasdeck", GASDECK, "-var", "ramp", "%.6g" % getattr(args, "ramp", DEFAULT_RAMP), "-log", logfile]
     return make_cmd
 
 
@@ -131,6 +136,7 @@ def runs(args):
 
 
 FORCES = ["drag", "pg", "pf", "pp", "pw", "sum"]
+LID_DPW = 1.3  # dp/W above this over the last window: the bed is pinned against the lid (a bed carries ~1)
 
 
 def reduce_run(args, spec, key):
@@ -155,6 +161,9 @@ def reduce_run(args, spec, key):
     r["pf_ratio"] = r["pf2"] / r["pf1"] if r["pf1"] else float("nan")
     r["drag_ratio"] = r["drag2"] / r["drag1"] if r["drag1"] else float("nan")
     r["area_ratio"] = m("A2") / m("A1") if m("A1") else float("nan")
+    # a plug of particles pressed against the lid by the gas (seen with the full AR(1,0.25) bed after an
+    # impulsive start): the pressure drop is then several bed weights and M is not that of a fluidized bed
+    r["lid_pinned"] = int(r["dpW"] > LID_DPW)
     r["wall_per_sim_s"] = wall / simt if simt > 0 else float("nan")
     lw, lc, ps = fs.log_cost(glob.glob(os.path.join(d, "log.*")))
     r["particle_steps_per_wall_s"] = ps / lw if lw > 0 else float("nan")
@@ -248,6 +257,10 @@ def analyse(args, spec, log):
     fs.write_csv(os.path.join(args.out, "runs.csv"), rows)
     for r in rows:
         log(result_line(r))
+        if r["lid_pinned"]:
+            log("WARNING AR %g U %g %s: dp/W %.2f over the last window: the bed is pressed against the lid (a "
+                "plug lifted by the gas), its M is not that of a fluidized bed; try --ramp" % (
+                    r["AR"], r["U"], r["drag"], r["dpW"]))
     # M vs U per AR (and drag, config); M and the force ratios vs AR at the largest U
     vs_u = [dict(AR=r["AR"], U=r["U"], drag=r["drag"], config=r["config"], M=r["M"], M_sd=r["M_sd"]) for r in rows]
     fs.write_csv(os.path.join(args.out, "mixing_vs_u.csv"), vs_u)
@@ -403,6 +416,9 @@ def main(spec):
     ap.add_argument("--npart", type=int, default=None)
     ap.add_argument("--out", default=None)
     ap.add_argument("--dt", type=float, default=1.0e-5)
+    ap.add_argument("--ramp", type=float, default=DEFAULT_RAMP,
+                    help="U rises linearly from 0 over this time, s (default %g: an impulsive start; runs with "
+                         "another ramp get their own directories, AR...ramp<R>)" % DEFAULT_RAMP)
     ap.add_argument("--every", type=int, default=spec.every)
     ap.add_argument("--sample", type=float, default=None, help="sample size of the mixing index, m (default per AR)")
     ap.add_argument("--tmin", type=float, default=spec.tmin)

@@ -267,12 +267,15 @@ def main():
     table, summary, inv = [], [], []
     keys = ["v_fS", "v_fL", "v_ratio", "v_fSeq", "v_fLeq", "v_ratioeq", "v_fdS", "v_fdL", "v_fpS", "v_fpL",
             "v_vzS", "v_vzL", "v_vbar", "v_Urel", "v_zS", "v_zL", "c_zmax", "v_dpW", "f_cfd[3]", "f_cfd[14]"]
+    # contact and wall forces and the force balance per species (series written since 22 Dec 2026)
+    FORCE_KEYS = ["v_ppS", "v_ppL", "v_pwS", "v_pwL", "v_sumS", "v_sumL"]
     for r in runs:
         w = windows(read_series(r["dir"]), a.tskip, a.windows)
         r["win"] = w
         for k, m in enumerate(w):
             table.append(dict(law=r["law"], U0_m_s=r["U0"], phi0=r["phi0"], eps_tool=r["eps_tool"], window=k,
-                              t0=m["t0"], t1=m["t1"], **{c: m[c] for c in keys}))
+                              t0=m["t0"], t1=m["t1"], **{c: m[c] for c in keys},
+                              **{c: m.get(c, float("nan")) for c in FORCE_KEYS}))
         if w:
             mean = {c: sum(m[c] for m in w) / len(w) for c in keys}
             spread = {c: (max(m[c] for m in w) - min(m[c] for m in w)) / 2 for c in ("v_ratio", "v_ratioeq")}
@@ -282,7 +285,9 @@ def main():
                                 ratio_eq_halfrange=spread["v_ratioeq"], fS=mean["v_fS"], fL=mean["v_fL"],
                                 drift_SL=mean["v_vzS"] - mean["v_vzL"], vbar=mean["v_vbar"], Urel=mean["v_Urel"],
                                 dpW=mean["v_dpW"], zS=mean["v_zS"], zL=mean["v_zL"], zmax=mean["c_zmax"],
-                                eps_bed=mean["f_cfd[3]"], cfl=mean["f_cfd[14]"]))
+                                eps_bed=mean["f_cfd[3]"], cfl=mean["f_cfd[14]"],
+                                sumS=sum(m.get("v_sumS", float("nan")) for m in w) / len(w),
+                                sumL=sum(m.get("v_sumL", float("nan")) for m in w) / len(w)))
     for law in laws:
         rs = [r for r in runs if r["law"] == law and r["win"]]
         rows, res = model[law]
