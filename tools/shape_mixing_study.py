@@ -287,8 +287,23 @@ def analyse(args, spec, log):
             spec.name, args.np, time.strftime("%Y-%m-%d")), lines, logs, args.out)
     plots(args, spec, rows, prof, log)
     if not args.ci and not args.no_publish:
+        # the CSVs and plots of results/ summarize every run of the mode: a call for a subset (e.g. one AR
+        # with another drag law) publishes its runs' series but leaves the summaries alone
+        # (runs with another --ramp are a side study: their calls never replace the summaries)
+        covered = set(os.path.basename(run_dir(args, *k)) for k in runs(args))
+        present = set(os.path.basename(d) for d in glob.glob(os.path.join(args.out, "AR*.U*")) if os.path.isdir(d)
+                      and ".ramp" not in os.path.basename(d))
+        others = sorted(present - covered)
+        if abs(getattr(args, "ramp", DEFAULT_RAMP) - DEFAULT_RAMP) > 1e-12:
+            others = others or ["the runs of the default ramp"]
+        if others:
+            log("results/: the summaries (CSV, plots) are not updated: this call covers %d of the %d runs in %s "
+                "(not %s%s); --analyse with --ar/--u/--drag listing them all updates them" % (
+                    len(present & covered), len(present), args.out, ", ".join(others[:3]),
+                    " ..." if len(others) > 3 else ""))
         fs.publish(args.out, os.path.join(spec.here, "results", os.path.basename(args.out)), "AR*.U*",
-                   ("run.series.txt", "wall.txt", "DONE"), extra_glob="run.profile.*.txt")
+                   ("run.series.txt", "wall.txt", "DONE"), extra_glob="run.profile.*.txt",
+                   top_patterns=("log.pour*",) if others else ("*.csv", "*.png", "log.pour*"))
     return rows
 
 
