@@ -70,6 +70,8 @@ OURS_SPHERE = dict(OURS, style_lines="atom_style sphere",
 OURS_SPHERE_MINDLIN = dict(OURS_SPHERE, model_lines=OURS_SPHERE["model_lines"]
                            .replace("profile no", "profile no tangential mindlin")
                            .replace("fluidbed/wall/ellipsoid E", "fluidbed/wall/ellipsoid tangential mindlin E"))
+# the spheroids integrated by fix fluidbed/nve/spheroid (exact free rotation; nve/asphere's splitting)
+OURS_NVE_SPHEROID = dict(OURS, model_lines=OURS["model_lines"].replace("nve/asphere", "fluidbed/nve/spheroid"))
 # the same with timers around detection and force model (the timers add overhead: separate runs)
 OURS_PROFILED = dict(OURS, model_lines=OURS["model_lines"].replace("profile no", "profile yes"))
 # gran/hertz/history: kn = 4/3 E* (same elastic Hertz force), kt = 2/7 kn, damping for timing only
@@ -259,6 +261,8 @@ def main():
     best("ours AR 0.5 profiled", OURS_PROFILED, beds["0.5"])
     best("ours AR 2", OURS, beds["2.0"])
     best("ours AR 2 profiled", OURS_PROFILED, beds["2.0"])
+    best("ours AR 0.5 nve/spheroid", OURS_NVE_SPHEROID, beds["0.5"])
+    best("ours AR 2 nve/spheroid", OURS_NVE_SPHEROID, beds["2.0"])
     if a.baseline:
         for name, cfg, data in (("ours AR 1", OURS, spheres), ("ours AR 1 sphere style", OURS_SPHERE, sphere_file),
                                 ("ours AR 1 sphere mindlin", OURS_SPHERE_MINDLIN, sphere_file),
@@ -289,8 +293,11 @@ def main():
         k = "ours AR %s" % ar
         print("time per contact, ours AR %-3s / ours spheres     : %.2f  (contacts %d vs %d)"
               % (ar, (t[k] / contacts[k]) / (t["ours AR 1"] / contacts["ours AR 1"]), contacts[k], contacts["ours AR 1"]))
-        print("time per step, ours AR %-3s / ours spheres (atom_style sphere): %.2f"
+        print("time per step, ours AR %-3s / ours spheres (atom_style sphere): %.2f  (target <= 3)"
               % (ar, t[k] / t["ours AR 1 sphere style"]))
+        print("time per step, ours AR %-3s with fix fluidbed/nve/spheroid / ours spheres (atom_style sphere): "
+              "%.2f  (target <= 3); / with nve/asphere: %.2f"
+              % (ar, t[k + " nve/spheroid"] / t["ours AR 1 sphere style"], t[k + " nve/spheroid"] / t[k]))
     if a.baseline:
         # the same ratios for both builds, each from the best run of each variant; the spread is
         # that of the ratio over the rounds (the runs of one round share the machine's load)

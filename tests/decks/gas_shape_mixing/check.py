@@ -64,7 +64,7 @@ smc.check_initial_mixing(checks, out, keys[2], 0.0105, rows.get(keys[2], {}).get
 if keys[2] in rows:
     checks.true(rows[keys[2]]["z1"] < rows[keys[2]]["z2"], "AR(1,0.5): the spheres stay lower after 0.2 s")
 
-ref = os.path.join(smc.repo, "examples", "gas-shape-mixing", "reference", "log.17Dec26.gas-shape-mixing-ci.g++.%d" % args.np)
+ref = os.path.join(smc.repo, "examples", "gas-shape-mixing", "reference", "log.22Dec26.gas-shape-mixing-ci.g++.%d" % args.np)
 smc.check_reference(checks, rows, ref, {"M": 0.15, "M_start": 1e-3, "dpW": 0.08, "z1": 0.01, "z2": 0.01,
                                         "pf1": 0.1, "pf2": 0.1})
 for f in ("runs.csv", "mixing_vs_u.csv", "mixing_vs_ar.csv", "profiles.csv", "sample_scan.csv",

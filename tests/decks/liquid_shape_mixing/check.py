@@ -59,7 +59,7 @@ if mix:
     checks.close(avg, 0.5, "mixed AR(1,1): solids-weighted mean sphere fraction of the profile", atol=0.05)
 
 ref = os.path.join(smc.repo, "examples", "liquid-shape-mixing", "reference",
-                   "log.17Dec26.liquid-shape-mixing-ci.g++.%d" % args.np)
+                   "log.22Dec26.liquid-shape-mixing-ci.g++.%d" % args.np)
 smc.check_reference(checks, rows, ref, {"M": 0.15, "M_start": 1e-3, "dpW": 0.05, "z1": 0.01, "z2": 0.01,
                                         "pf1": 0.1, "pf2": 0.1})
 for f in ("runs.csv", "mixing_vs_u.csv", "mixing_vs_ar.csv", "profiles.csv", "sample_scan.csv",
