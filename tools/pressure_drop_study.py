@@ -18,7 +18,7 @@ dp/W < 0.9 meets the plateau of the points from the first that reaches 0.97). Er
 spheres: dp/W = (dp/dz)_Ergun / ((1 - eps)(rho_p - rho_f) g) with the poured bed's voidage eps (the
 deck's eps_bed at t = 0), independent of the bed height.
 
-Writes in <out>/dp/: pressure_drop.csv (bed, AR, U, dpW, dpW_sd, eps0, ergun for spheres), umf.csv (bed, AR,
+Writes in <out>/dp/ (and copies, without dumps and restarts, to the example's results/<mode>/dp/): pressure_drop.csv (bed, AR, U, dpW, dpW_sd, eps0, ergun for spheres), umf.csv (bed, AR,
 U_mf, thesis trend), pressure_drop.png (panel a: the mono-component beds and Ergun; one panel per binary
 AR with its two components, as Fig. 5-4 b-d).
 """
@@ -171,6 +171,7 @@ def main(spec, defaults):
     ap.add_argument("--budget", type=float, default=0, help="start no run after this many wall seconds (0: none)")
     ap.add_argument("--lmp", default=None)
     ap.add_argument("--analyse", action="store_true", help="only the CSV and plot of what has run")
+    ap.add_argument("--no-publish", action="store_true", help="do not copy the CSVs, plot and series to results/")
     ap.add_argument("--estimate", action="store_true")
     args = ap.parse_args()
     if not 0 <= args.tavg < args.tend:
@@ -207,3 +208,6 @@ def main(spec, defaults):
         log("UMF %-16s eps0 %.3f U_mf %s m/s (%d velocities)" % (
             r["bed"], r["eps0"], "%.3f" % r["U_mf"] if math.isfinite(r["U_mf"]) else "-", r["points"]))
     plot(args, rows, umfs, log)
+    if not args.no_publish:  # the small results to the example's results/<mode>/dp (committed)
+        fs.publish(os.path.join(args.out, "dp"), os.path.join(spec.here, "results", os.path.basename(args.out), "dp"),
+                   "*.U*", ("run.series.txt", "wall.txt", "DONE"), top_patterns=("*.csv", "*.png"))
