@@ -173,6 +173,8 @@ def main(spec, defaults):
     ap.add_argument("--analyse", action="store_true", help="only the CSV and plot of what has run")
     ap.add_argument("--no-publish", action="store_true", help="do not copy the CSVs, plot and series to results/")
     ap.add_argument("--estimate", action="store_true")
+    ap.add_argument("--save-carry", action="store_true", help="add the finished runs to carry/<mode>/dp (after "
+                    "study.py --save-carry of the same mode, which carries the poured beds) and stop")
     args = ap.parse_args()
     if not 0 <= args.tavg < args.tend:
         ap.error("--tavg %g must be in [0, --tend %g)" % (args.tavg, args.tend))
@@ -187,6 +189,16 @@ def main(spec, defaults):
                                                         "N%d" % args.npart))
     os.makedirs(os.path.join(args.out, "dp"), exist_ok=True)
     log = fs.make_logger(spec.name + " dp")
+    # a new machine: the beds and finished runs the last one carried (carry/<mode>/, study.py --save-carry and
+    # this script's --save-carry)
+    carry = os.path.join(spec.here, "carry", os.path.basename(args.out))
+    fs.carry_restore(carry, args.out, log)
+    if args.save_carry:
+        files = fs.carry_save_finished(os.path.join(args.out, "dp"), os.path.join(carry, "dp"), run_glob="*.U*",
+                                       globs=("log.*",), last_dump="no-dumps")
+        log("carried %d files of finished runs to %s/dp (an unfinished run starts again: one 0.5 s chunk)" % (
+            len(files), carry))
+        return
     nruns = len(beds(args)) * len(args.us)
     cost = nruns * args.npart / args.dt / spec.rate(1.0) * args.tend
     log("%d beds x %d velocities = %d runs of %g s, N = %d: about %.1f core-hours of CPU time (plus the pours "
