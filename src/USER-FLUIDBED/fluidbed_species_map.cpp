@@ -159,7 +159,8 @@ void FluidbedSpeciesMap::check_populated(int groupbit, const char *groupname) co
     if (all[s] != 0.0) continue;
     if (!empty_warn_)
       error->all(FLERR, "{}: species {} ({}) has no particles in group {}{}", prefix_, s + 1, describe(s), groupname,
-                 given_ ? "" : "; list the species with 'species types ...' (or 'empty warn')");
+                 given_ ? " (for a bed without this species: keyword 'empty warn')"
+                        : "; list the species with 'species types ...' (or keyword 'empty warn')");
     if (comm->me == 0)
       error->warning(FLERR, "{}: species {} ({}) has no particles in group {} (empty warn: its sums are zero)",
                      prefix_, s + 1, describe(s), groupname);
