@@ -17,8 +17,9 @@ import pressure_drop_study as pd  # noqa: E402
 from study import SPEC  # noqa: E402
 
 # Fig. 5-4: mono beds of AR 1, 0.25, 0.5, 2 and the binaries AR(1,0.25), (1,0.5), (1,2); velocities around
-# the Ergun / Wen-Yu estimate of U_mf for 7 mm, 772.5 kg/m3 spheres in air (~1.3 m/s), up to the study's 2.4
-DEFAULTS = dict(ars=[0.25, 0.5, 2.0], us=[0.3, 0.6, 0.9, 1.1, 1.3, 1.5, 1.8, 2.4], tend=0.5, tavg=0.25)
+# the Ergun / Wen-Yu estimate of U_mf for 7 mm, 772.5 kg/m3 spheres in air (~1.3 m/s), up to the study's 2.4,
+# and down to 0.05 m/s for the flat-lying discs (their bed carries its weight already at 0.3 m/s)
+DEFAULTS = dict(ars=[0.25, 0.5, 2.0], us=[0.05, 0.1, 0.2, 0.3, 0.6, 0.9, 1.1, 1.3, 1.5, 1.8, 2.4], tend=0.5, tavg=0.25)
 
 if __name__ == "__main__":
     pd.main(SPEC, DEFAULTS)
