@@ -52,34 +52,46 @@ void FixFluidbedNVESpheroid::init()
   FixNVE::init();
 }
 
-void FixFluidbedNVESpheroid::initial_integrate(int /*vflag*/)
+// the half kick of every atom of the group: v by the force, L by the torque (both stages of the step)
+void FixFluidbedNVESpheroid::half_kick(int nlocal)
 {
-  AtomVecEllipsoid::Bonus *bonus = avec->bonus;
-  const int *ellipsoid = atom->ellipsoid;
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  double **angmom = atom->angmom;
-  double **torque = atom->torque;
+  double **v = atom->v, **f = atom->f, **angmom = atom->angmom, **torque = atom->torque;
   const double *rmass = atom->rmass;
   const int *mask = atom->mask;
-  int nlocal = atom->nlocal;
-  if (igroup == atom->firstgroup) nlocal = atom->nfirst;
-  const double dtq = 0.5 * dtv;
-
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double dtfm = dtf / rmass[i];
     for (int d = 0; d < 3; d++) {
       v[i][d] += dtfm * f[i][d];
-      x[i][d] += dtv * v[i][d];
-      angmom[i][d] += dtf * torque[i][d];  // half kick of the angular momentum
+      angmom[i][d] += dtf * torque[i][d];
     }
+  }
+}
+
+int FixFluidbedNVESpheroid::integrated_atoms() const
+{
+  return igroup == atom->firstgroup ? atom->nfirst : atom->nlocal;
+}
+
+void FixFluidbedNVESpheroid::initial_integrate(int /*vflag*/)
+{
+  const int nlocal = integrated_atoms();
+  half_kick(nlocal);
+  AtomVecEllipsoid::Bonus *bonus = avec->bonus;
+  const int *ellipsoid = atom->ellipsoid;
+  double **x = atom->x, **v = atom->v, **angmom = atom->angmom;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  const double dtq = 0.5 * dtv;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int d = 0; d < 3; d++) x[i][d] += dtv * v[i][d];  // drift
     double *shape = bonus[ellipsoid[i]].shape;
     double *quat = bonus[ellipsoid[i]].quat;
     if (exact) {
       const fm::SymmetricTop top = fm::symmetric_top(shape, rmass[i]);
-      if (top.axisymmetric) {  // drift: the exact free rotation over dt with the half-kicked L
+      if (top.axisymmetric) {  // the exact free rotation over dt with the half-kicked L
         fm::rotate_free_symmetric_top(top, angmom[i], dtv, quat);
         continue;
       }
@@ -96,21 +108,5 @@ void FixFluidbedNVESpheroid::initial_integrate(int /*vflag*/)
 
 void FixFluidbedNVESpheroid::final_integrate()
 {
-  double **v = atom->v;
-  double **f = atom->f;
-  double **angmom = atom->angmom;
-  double **torque = atom->torque;
-  const double *rmass = atom->rmass;
-  const int *mask = atom->mask;
-  int nlocal = atom->nlocal;
-  if (igroup == atom->firstgroup) nlocal = atom->nfirst;
-
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double dtfm = dtf / rmass[i];
-    for (int d = 0; d < 3; d++) {
-      v[i][d] += dtfm * f[i][d];
-      angmom[i][d] += dtf * torque[i][d];
-    }
-  }
+  half_kick(integrated_atoms());
 }

@@ -31,6 +31,8 @@ class FixFluidbedNVESpheroid : public FixNVE {
  private:
   bool exact;  // 'rotation exact' (default) or 'richardson'
   class AtomVecEllipsoid *avec;
+  void half_kick(int nlocal);
+  int integrated_atoms() const;
 };
 
 }    // namespace LAMMPS_NS
