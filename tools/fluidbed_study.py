@@ -100,16 +100,20 @@ def sd(x):
     return math.sqrt(sum((v - m) ** 2 for v in x) / (len(x) - 1))
 
 
-def umf_from_curve(pts):
+def umf_from_curve(pts, plateau=None):
     """U_mf: the packed-bed branch dp/W = a U + b U^2 (Ergun's form, least squares through the origin over the
-    points with dp/W < 0.9) meets the fluidized plateau dp/W = mean of the points with U0 above the first
-    point that reaches 0.97. None if either branch has fewer than 2 points."""
+    points with dp/W < 0.9 below the first point that reaches 0.97) meets the fluidized plateau dp/W = mean of the points with U0 above the first
+    point that reaches 0.97 (or the given plateau, e.g. 1: the bed weight, where the fluidized points are
+    transients). None if either branch has fewer than 2 points."""
     pts = sorted(pts)
-    fixed = [(u, y) for u, y in pts if y < 0.9]
     first = next((u for u, y in pts if y >= 0.97), None)
-    if first is None or len(fixed) < 2:
+    if first is None:
         return None
-    plateau = mean([y for u, y in pts if u >= first])
+    fixed = [(u, y) for u, y in pts if y < 0.9 and u < first]  # the packed branch: below the first plateau point
+    if len(fixed) < 2:
+        return None
+    if plateau is None:
+        plateau = mean([y for u, y in pts if u >= first])
     s11 = sum(u ** 2 for u, _ in fixed)
     s12 = sum(u ** 3 for u, _ in fixed)
     s22 = sum(u ** 4 for u, _ in fixed)

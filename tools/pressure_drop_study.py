@@ -14,7 +14,9 @@ area in (--tavg, --tend]. Below U_mf the bed stays packed and dp/W is its permea
 hysteresis of a defluidized bed is not measured.)
 
 U_mf of a bed: fluidbed_study.umf_from_curve (Ergun's form a U + b U^2 fitted to the packed points with
-dp/W < 0.9 meets the plateau of the points from the first that reaches 0.97). Ergun (1952) for the
+dp/W < 0.9 meets the plateau of the points from the first that reaches 0.97), and U_mf_weight where that
+fit reaches dp/W = 1 (the robust value when the fluidized points are transients: a light or flat bed thrown up
+by the start of the gas is still in flight after 0.5 s). Ergun (1952) for the
 spheres: dp/W = (dp/dz)_Ergun / ((1 - eps)(rho_p - rho_f) g) with the poured bed's voidage eps (the
 deck's eps_bed at t = 0), independent of the bed height.
 
@@ -102,9 +104,12 @@ def umf_rows(rows):
     out = []
     for bed in sorted(set(r["bed"] for r in rows), key=lambda b: [r["bed"] for r in rows].index(b)):
         rs = [r for r in rows if r["bed"] == bed]
-        umf = fs.umf_from_curve([(r["U"], r["dpW"]) for r in rs])
+        pts = [(r["U"], r["dpW"]) for r in rs]
+        umf = fs.umf_from_curve(pts)
+        umf_w = fs.umf_from_curve(pts, plateau=1.0)  # where the packed branch carries the weight
         out.append(dict(bed=bed, kind=rs[0]["kind"], AR=rs[0]["AR"], U_mf=umf if umf is not None else float("nan"),
-                        eps0=rs[0]["eps0"], points=len(rs)))
+                        U_mf_weight=umf_w if umf_w is not None else float("nan"), eps0=rs[0]["eps0"],
+                        points=len(rs)))
     return out
 
 
@@ -217,8 +222,9 @@ def main(spec, defaults):
     umfs = umf_rows(rows)
     fs.write_csv(os.path.join(args.out, "dp", "umf.csv"), umfs)
     for r in umfs:
-        log("UMF %-16s eps0 %.3f U_mf %s m/s (%d velocities)" % (
-            r["bed"], r["eps0"], "%.3f" % r["U_mf"] if math.isfinite(r["U_mf"]) else "-", r["points"]))
+        fmt = lambda v: "%.3f" % v if math.isfinite(v) else "-"  # noqa: E731
+        log("UMF %-16s eps0 %.3f U_mf %s m/s (plateau of the points), %s m/s (packed branch at dp/W = 1; %d "
+            "velocities)" % (r["bed"], r["eps0"], fmt(r["U_mf"]), fmt(r["U_mf_weight"]), r["points"]))
     plot(args, rows, umfs, log)
     if not args.no_publish:  # the small results to the example's results/<mode>/dp (committed)
         fs.publish(os.path.join(args.out, "dp"), os.path.join(spec.here, "results", os.path.basename(args.out), "dp"),

@@ -78,4 +78,6 @@ with tempfile.TemporaryDirectory() as tmp:
                     "mono AR 0.5 U %g: no Ergun column" % u)
     for r in pds.umf_rows(rows):
         checks.close(r["U_mf"], UMF[r["bed"]], "%s: U_mf of the curve" % r["bed"], rtol=1e-9)
+        checks.close(r["U_mf_weight"], UMF[r["bed"]], "%s: U_mf where the packed branch reaches 1" % r["bed"],
+                     rtol=1e-9)
 sys.exit(checks.report())
