@@ -102,9 +102,9 @@ def sd(x):
 
 def umf_from_curve(pts, plateau=None):
     """U_mf: the packed-bed branch dp/W = a U + b U^2 (Ergun's form, least squares through the origin over the
-    points with dp/W < 0.9 below the first point that reaches 0.97) meets the fluidized plateau dp/W = mean of the points with U0 above the first
-    point that reaches 0.97 (or the given plateau, e.g. 1: the bed weight, where the fluidized points are
-    transients). None if either branch has fewer than 2 points."""
+    points with dp/W < 0.9 below the first point that reaches 0.97) meets the fluidized plateau: the mean dp/W
+    of the points from that first one on, or the given plateau (e.g. 1, the bed weight, where the fluidized
+    points are transients). None if either branch has fewer than 2 points."""
     pts = sorted(pts)
     first = next((u for u, y in pts if y >= 0.97), None)
     if first is None:

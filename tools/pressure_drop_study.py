@@ -102,7 +102,7 @@ def reduce(args, spec):
 
 def umf_rows(rows):
     out = []
-    for bed in sorted(set(r["bed"] for r in rows), key=lambda b: [r["bed"] for r in rows].index(b)):
+    for bed in dict.fromkeys(r["bed"] for r in rows):  # in the order of the rows
         rs = [r for r in rows if r["bed"] == bed]
         pts = [(r["U"], r["dpW"]) for r in rs]
         umf = fs.umf_from_curve(pts)
@@ -113,7 +113,7 @@ def umf_rows(rows):
     return out
 
 
-def plot(args, rows, umfs, log):
+def plot(args, rows, log):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -187,6 +187,7 @@ def main(spec, defaults):
     args.us = [float(u) for u in args.u.split(",")]
     args.npart = args.npart or (6000 if args.full else spec.quick_n)
     args.sample = None
+    args.ramp = sm.DEFAULT_RAMP  # every (bed, U) starts as the mixing runs do (in.fluidize's default ramp)
     # one dump (the start) and one profile per run; no checkpoint before the end (runs are short)
     args.ndump, args.ncheck = 10 ** 9, 10 ** 9
     args.nprof = max(1500, int(round(args.tend / args.dt / 1500)) * 1500)
@@ -225,7 +226,7 @@ def main(spec, defaults):
         fmt = lambda v: "%.3f" % v if math.isfinite(v) else "-"  # noqa: E731
         log("UMF %-16s eps0 %.3f U_mf %s m/s (plateau of the points), %s m/s (packed branch at dp/W = 1; %d "
             "velocities)" % (r["bed"], r["eps0"], fmt(r["U_mf"]), fmt(r["U_mf_weight"]), r["points"]))
-    plot(args, rows, umfs, log)
+    plot(args, rows, log)
     if not args.no_publish:  # the small results to the example's results/<mode>/dp (committed)
         fs.publish(os.path.join(args.out, "dp"), os.path.join(spec.here, "results", os.path.basename(args.out), "dp"),
                    "*.U*", ("run.series.txt", "wall.txt", "DONE"), top_patterns=("*.csv", "*.png"))

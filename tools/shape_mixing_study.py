@@ -71,18 +71,23 @@ def packed(args, ar, config):
 DEFAULT_RAMP = 0.01  # in.fluidize's default ramp of U, s
 
 
+def ramp_tag(args):
+    """'' for in.fluidize's default ramp, '.ramp<R>' for another: the suffix of the run directories."""
+    return "" if abs(args.ramp - DEFAULT_RAMP) < 1e-12 else ".ramp%g" % args.ramp
+
+
 def run_dir(args, ar, u, drag, config):
-    ramp = getattr(args, "ramp", DEFAULT_RAMP)
-    tag = "" if abs(ramp - DEFAULT_RAMP) < 1e-12 else ".ramp%g" % ramp
-    return os.path.join(args.out, "AR%s.U%.3f.%s.%s%s" % (fs.fmt_ar(ar), u, drag_parts(drag)[2], config, tag))
+    return os.path.join(args.out, "AR%s.U%.3f.%s.%s%s" % (fs.fmt_ar(ar), u, drag_parts(drag)[2], config,
+                                                          ramp_tag(args)))
 
 
 def pour(args, spec, ar, config, log, x1=None):
     """The poured bed of AR (the spheroids' aspect ratio) in configuration config, poured once. x1: the volume
     fraction of spheres (None: the potentials file's 50/50; 1 or 0: a mono-component bed, named
     packed.mono.AR<ar>.N<n>, with AR 1 for the spheres)."""
-    f = packed(args, ar, "mono" if x1 is not None else config)
-    tag = "%s.AR%s" % ("mono" if x1 is not None else config, fs.fmt_ar(ar))
+    kind = "mono" if x1 is not None else config
+    f = packed(args, ar, kind)
+    tag = "%s.AR%s" % (kind, fs.fmt_ar(ar))
     if os.path.exists(f):
         return f
     log("%s: pouring %d particles (in.pour-binary)" % (tag, args.npart))
@@ -111,7 +116,7 @@ def fluidize_cmd(args, spec, start, d, ar, u, drag):
             "-var", "label", "run", "-var", "dtdem", str(args.dt), "-var", "every", str(args.every),
             "-var", "drag", law, "-var", "dragopt", dragopt, "-var", "sample", "%.6g" % sample_size(args, spec, ar),
             "-var", "ndump", str(args.ndump), "-var", "ncheck", str(args.ncheck), "-var", "nprof", str(args.nprof),
-            "-var", "gasdeck", GASDECK, "-var", "ramp", "%.6g" % getattr(args, "ramp", DEFAULT_RAMP), "-log", logfile]
+            "-var", "gasdeck", GASDECK, "-var", "ramp", "%.6g" % args.ramp, "-log", logfile]
     return make_cmd
 
 
@@ -294,7 +299,7 @@ def analyse(args, spec, log):
         present = set(os.path.basename(d) for d in glob.glob(os.path.join(args.out, "AR*.U*")) if os.path.isdir(d)
                       and ".ramp" not in os.path.basename(d))
         others = sorted(present - covered)
-        if abs(getattr(args, "ramp", DEFAULT_RAMP) - DEFAULT_RAMP) > 1e-12:
+        if ramp_tag(args):
             others = others or ["the runs of the default ramp"]
         if others:
             log("results/: the summaries (CSV, plots) are not updated: this call covers %d of the %d runs in %s "
