@@ -1,0 +1,424 @@
+#!/usr/bin/env python3
+"""Layer-inversion study, mean-height measure (thesis Figs. 3-1 insets, 3-2a/b; Jean & Fan 1986 mixture I).
+
+For every drag law and inlet velocity U0: create the well-mixed, expanded bed of the force-ratio
+measure (study.py, in.force-ratio: the solids fraction of `fluidbed-tool inversion --force-ratio`'s
+homogeneous bed at U0), fluidize it for seconds and record every ~1 ms the segregation metrics of
+compute fluidbed/segregation: the species mean heights H_S, H_L, the bed height and the Jean & Fan
+layer heights (bottom layer h_BN, its species). A run stops when the normalized height difference
+D = (H_L - H_S) / H_max has reached a plateau: the means of the last two windows of --window s differ by
+less than --tol (and t >= --tmin), or at --tend. H_max is the "maximum bed height" of thesis Fig. 3-2a,
+the time-averaged height of the highest particle centre (--normalize bed: the bed height of the 0.99
+solids-volume quantile instead). D > 0: the large particles on top (below U_inv); D < 0: inverted.
+
+The inversion velocity is where D crosses 0 against U0 (linear interpolation), once with the means of the
+last window and once with those of the window before; the estimate is their mean, the uncertainty half
+their difference. The normalized bottom-layer height h_BN/h_T (Fig. 3-2b) and the bottom species are
+reported per U0: at the inversion the bottom layer changes species.
+
+Resumable: a run writes restart files every ~0.05 s (the two latest are kept); a rerun skips finished runs
+and continues the others from their last restart; --save-carry copies what a later machine needs to
+continue (the latest restart, compressed, and the output so far) to carry/heights, and a run whose
+output is missing is restored from there. Writes <out>/heights_summary.csv (one row per law and U0),
+heights_windows.csv, heights_inversion.csv and the plots heights_vs_time.png (Fig. 3-1 insets),
+heights_vs_u0.png (Fig. 3-2a/b) and snapshots.png (Fig. 3-1, from the last dump of each run).
+
+  examples/layer-inversion/heights.py --u0 0.006,0.015              # two velocities, rong2014
+  examples/layer-inversion/heights.py --estimate                    # runs and estimated wall time
+  examples/layer-inversion/heights.py --analyse                     # CSV + plots from what has run
+"""
+import argparse
+import csv
+import glob
+import gzip
+import math
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import study as li  # the force-ratio study's bed, runs and fluidbed-tool helpers
+
+here, repo = li.here, li.repo
+U0_DEFAULT = [0.0034, 0.006, 0.010, 0.015, 0.017]
+# measured: the quick bed (100 large + 7096 small) ran at 5.9e6 particle-steps/s on a core of the
+# 2-core VM (274 wall s per simulated second); a loaded machine is slower
+RATE = 3.0e6
+
+
+def read_files(d, prefix):
+    """Rows of <prefix>.<step>.txt (continuations merged, duplicates dropped), as dicts."""
+    files = sorted(glob.glob(os.path.join(d, prefix + ".*.txt")), key=lambda p: int(p.rsplit(".", 2)[1]))
+    names, rows = None, {}
+    for f in files:
+        for line in open(f):
+            if line.startswith("# TimeStep"):
+                names = line[2:].split()
+            elif line.strip() and not line.startswith("#"):
+                v = [float(x) for x in line.split()]
+                if names and len(v) == len(names):
+                    rows[int(v[0])] = dict(zip(names, v))
+    return [rows[k] for k in sorted(rows)]
+
+
+# columns of the heights file (in.force-ratio, heights 1; compute fluidbed/segregation's vector)
+COLS = {"H": "c_seg[1]", "hBN": "c_seg[2]", "hTP": "c_seg[3]", "bottom": "c_seg[4]", "zS": "c_seg[5]",
+        "zL": "c_seg[6]", "entS": "c_seg[11]", "entL": "c_seg[12]", "zmax": "c_zmax"}
+
+
+def heights_series(d):
+    out = []
+    for r in read_files(d, "heights"):
+        row = {"t": r["v_t"]}
+        row.update({k: r[c] for k, c in COLS.items()})
+        out.append(row)
+    return out
+
+
+def window_means(series, window):
+    """Means over consecutive windows of `window` s from t = 0 (complete windows only)."""
+    if not series:
+        return []
+    nwin = int(series[-1]["t"] / window + 1e-9)
+    out = []
+    for k in range(nwin):
+        part = [r for r in series if k * window < r["t"] <= (k + 1) * window + 1e-12]
+        if not part:
+            continue
+        m = {key: sum(r[key] for r in part) / len(part) for key in part[0] if key != "bottom"}
+        # the bottom layer's species: the one it is most of the time (0: no bottom layer)
+        counts = {}
+        for r in part:
+            b = int(round(r["bottom"])) if r["hBN"] > 0 else 0
+            counts[b] = counts.get(b, 0) + 1
+        m["bottom"] = max(counts, key=counts.get)
+        m["bottom_share"] = counts[m["bottom"]] / len(part)
+        m["t0"], m["t1"] = k * window, (k + 1) * window
+        out.append(m)
+    return out
+
+
+def normalized(m, norm):
+    h = m["zmax"] if norm == "zmax" else m["H"]
+    return m["zS"] / h, m["zL"] / h, (m["zL"] - m["zS"]) / h, m["hBN"] / m["H"] if m["H"] > 0 else 0.0
+
+
+def steady(wins, tmin, tol, norm):
+    """True when the last two windows' D, H_S/H_max and H_L/H_max differ by less than tol, after tmin."""
+    if len(wins) < 2 or wins[-1]["t1"] < tmin - 1e-9:
+        return False
+    a, b = normalized(wins[-2], norm), normalized(wins[-1], norm)
+    return all(abs(x - y) < tol for x, y in zip(a[:3], b[:3]))
+
+
+def prune_restarts(d, keep=2):
+    rs = sorted((int(p.rsplit(".", 1)[1]), p) for p in glob.glob(os.path.join(d, "restart.*"))
+                if p.rsplit(".", 1)[1].isdigit())
+    for _, p in rs[:-keep]:
+        os.remove(p)
+
+
+def carry_dir(law, u):
+    return li.run_dir(os.path.join(here, "carry", "heights"), law, u)
+
+
+def save_carry(runs, log):
+    """The latest restart (gzip) and the text output of every run to carry/heights."""
+    for r in runs:
+        d, c = r["dir"], carry_dir(r["law"], r["U0"])
+        if not os.path.isdir(d):
+            continue
+        os.makedirs(c, exist_ok=True)
+        for old in glob.glob(os.path.join(c, "restart.*")):
+            os.remove(old)
+        rs = li.latest_restart(d)
+        if rs and not os.path.exists(os.path.join(d, "DONE")):
+            with open(rs, "rb") as src, gzip.open(os.path.join(c, os.path.basename(rs) + ".gz"), "wb") as dst:
+                shutil.copyfileobj(src, dst)
+        for p in glob.glob(os.path.join(d, "*.txt")) + glob.glob(os.path.join(d, "DONE")):
+            if os.path.basename(p) != "stderr.txt":
+                shutil.copy2(p, c)
+        log("carried %s" % os.path.relpath(c, repo))
+
+
+def restore_carry(r, log):
+    c = carry_dir(r["law"], r["U0"])
+    d = r["dir"]
+    if not os.path.isdir(c) or glob.glob(os.path.join(d, "heights.*.txt")):
+        return
+    os.makedirs(d, exist_ok=True)
+    for p in glob.glob(os.path.join(c, "*")):
+        name = os.path.basename(p)
+        if name.endswith(".gz"):
+            with gzip.open(p, "rb") as src, open(os.path.join(d, name[:-3]), "wb") as dst:
+                shutil.copyfileobj(src, dst)
+        else:
+            shutil.copy2(p, d)
+    log("restored %s from %s" % (os.path.relpath(d, repo), os.path.relpath(c, repo)))
+
+
+def read_dump(path):
+    """x, z, type of the last frame of a LAMMPS text dump (id type x y z radius ...)."""
+    frames, cur, cols, mode = [], None, None, None
+    for line in open(path):
+        if line.startswith("ITEM: ATOMS"):
+            cols, mode, cur = line.split()[2:], "atoms", []
+            frames.append(cur)
+        elif line.startswith("ITEM:"):
+            mode = None
+        elif mode == "atoms":
+            cur.append(dict(zip(cols, map(float, line.split()))))
+    return frames[-1] if frames else []
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--laws", default="rong2014", help="drag laws (study.py's --laws form)")
+    p.add_argument("--u0", default=",".join("%g" % u for u in U0_DEFAULT), help="inlet velocities, m/s")
+    p.add_argument("--nlarge", type=int, default=100, help="large particles (100: the quick bed, ~5 mm at rest; "
+                   "300: the force-ratio study's)")
+    p.add_argument("--tend", type=float, default=4.0, help="longest run, simulated s")
+    p.add_argument("--tmin", type=float, default=1.0, help="no plateau before this time, s")
+    p.add_argument("--window", type=float, default=0.25, help="averaging window, s")
+    p.add_argument("--tol", type=float, default=0.01, help="plateau: change of D, H_S/H_max, H_L/H_max")
+    p.add_argument("--normalize", choices=("zmax", "bed"), default="zmax",
+                   help="H_max: the highest particle centre (thesis Fig. 3-2a) or the bed height of the 0.99 quantile")
+    p.add_argument("--dt", type=float, default=4.455e-6)
+    p.add_argument("--every", type=int, default=11)
+    p.add_argument("--dump-every", type=float, default=0.5, help="dump interval, s (snapshots)")
+    p.add_argument("--np", type=int, default=1, help="MPI ranks per run")
+    p.add_argument("--jobs", type=int, default=2, help="runs at the same time")
+    p.add_argument("--out", default=os.path.join(here, "output", "heights"))
+    p.add_argument("--estimate", action="store_true")
+    p.add_argument("--analyse", action="store_true")
+    p.add_argument("--save-carry", action="store_true", help="copy the runs' state to carry/heights and stop")
+    a = p.parse_args()
+
+    def log(msg):
+        print("[heights] " + msg)
+        sys.stdout.flush()
+
+    laws = [x for x in a.laws.split(",") if x]
+    u0s = [float(x) for x in a.u0.split(",")]
+    lmp = os.environ.get("FLUIDBED_LMP", os.path.join(repo, "build", "lmp"))
+    tool = os.environ.get("FLUIDBED_TOOL", os.path.join(repo, "build", "fluidbed-tool"))
+    mpirun = os.environ.get("FLUIDBED_MPIRUN", os.path.join(repo, "tools", "build", "mpirun.sh"))
+    for f in (lmp, tool):
+        if not os.path.exists(f):
+            sys.exit("heights.py: %s not found: run ./fluidbed build first" % f)
+    os.makedirs(a.out, exist_ok=True)
+    nthermo = a.every * max(1, int(round(1e-3 / (a.dt * a.every))))
+    nsteps = nthermo * int(math.ceil(a.tend / (a.dt * nthermo)))
+    nrestart = nthermo * max(1, int(round(0.05 / (a.dt * nthermo))))
+    ndump = nthermo * max(1, int(round(a.dump_every / (a.dt * nthermo))))
+    nL, nS, Vs = li.counts(a.nlarge)
+
+    runs, model = [], {}
+    for law in laws:
+        rows, res = li.tool_forces(tool, law, u0s)
+        model[law] = (rows, res)
+        for u in u0s:
+            eps = float(rows[u]["eps"])
+            runs.append(dict(law=law, U0=u, phi0=min(li.PHI_MAX, 1.0 - eps), eps_tool=eps,
+                             dir=li.run_dir(a.out, law, u)))
+    if a.save_carry:
+        save_carry(runs, log)
+        return 0
+    for r in runs:
+        restore_carry(r, log)
+
+    def finished(r):
+        return os.path.exists(os.path.join(r["dir"], "DONE"))
+    todo = [r for r in runs if not finished(r)]
+    cost = (nL + nS) * nsteps / RATE
+    log("Jean & Fan mixture I: %d large + %d small particles, %d runs of up to %.2f s (%d steps of %.3g s), "
+        "plateau: windows of %.2f s, tol %.3g, after %.2f s" % (nL, nS, len(runs), nsteps * a.dt, nsteps, a.dt,
+                                                                 a.window, a.tol, a.tmin))
+    log("%d to run, %d jobs: at most %.1f h of wall time (%.2g particle-steps/s/core)" % (
+        len(todo), a.jobs, cost * math.ceil(len(todo) / max(1, a.jobs)) / 3600, RATE))
+    if a.estimate:
+        return 0
+
+    if not a.analyse:
+        pending, active, t0 = list(todo), [], time.time()
+        while pending or active:
+            while pending and len(active) < a.jobs:
+                r = pending.pop(0)
+                os.makedirs(r["dir"], exist_ok=True)
+                v = dict(U0=r["U0"], law=li.deck_law(r["law"]), phi0="%.5f" % r["phi0"], nlarge=a.nlarge, dt=a.dt,
+                         every=a.every, nsteps=nsteps, nthermo=nthermo, nrestart=nrestart, nprof=nrestart,
+                         ndump=ndump, heights=1, outdir=r["dir"], potdir=os.path.join(repo, "potentials"))
+                rs = li.latest_restart(r["dir"])
+                if rs:
+                    v["restart"], v["resume"] = rs, 1
+                cmd = [mpirun, str(a.np), lmp, "-in", os.path.join(here, "in.force-ratio"), "-log",
+                       os.path.join(r["dir"], "log.%d" % int(time.time())), "-screen", "none"]
+                for k, val in v.items():
+                    cmd += ["-var", k, str(val)]
+                log("start %s U0 %.2f cm/s%s" % (r["law"], 100 * r["U0"],
+                                                 " (resume from %s)" % os.path.basename(rs) if rs else ""))
+                r["proc"] = subprocess.Popen(cmd, stdout=subprocess.DEVNULL,
+                                             stderr=open(os.path.join(r["dir"], "stderr.txt"), "w"),
+                                             start_new_session=True)
+                active.append(r)
+            time.sleep(20)
+            for r in list(active):
+                prune_restarts(r["dir"])
+                s = heights_series(r["dir"])
+                wins = window_means(s, a.window)
+                tnow = s[-1]["t"] if s else 0.0
+                rc = r["proc"].poll()
+                if rc is None and steady(wins, a.tmin, a.tol, a.normalize):
+                    os.killpg(r["proc"].pid, signal.SIGTERM)
+                    r["proc"].wait()
+                    rc = 0
+                if rc is not None:
+                    active.remove(r)
+                    if rc != 0:
+                        log("FAILED %s U0 %.2f cm/s (exit %d): see %s" % (r["law"], 100 * r["U0"], rc, r["dir"]))
+                        continue
+                    ok = steady(wins, a.tmin, a.tol, a.normalize)
+                    with open(os.path.join(r["dir"], "DONE"), "w") as f:
+                        f.write("steady %s t %.4f\n" % (ok, tnow))
+                    log("done %s U0 %.2f cm/s at t = %.3f s (%s)" % (r["law"], 100 * r["U0"], tnow,
+                                                                    "plateau" if ok else "no plateau by tend"))
+                else:
+                    D = normalized(wins[-1], a.normalize)[2] if wins else float("nan")
+                    log("  %s U0 %.2f cm/s: t = %.3f / %.2f s, D = %+.4f  (%.0f s elapsed)" % (
+                        r["law"], 100 * r["U0"], tnow, nsteps * a.dt, D, time.time() - t0))
+
+    analyse(a, runs, model)
+    return 0
+
+
+def analyse(a, runs, model):
+    win_rows, summary, inv = [], [], []
+    for r in runs:
+        wins = window_means(heights_series(r["dir"]), a.window)
+        r["wins"] = wins
+        for m in wins:
+            zs, zl, D, hb = normalized(m, a.normalize)
+            win_rows.append(dict(law=r["law"], U0_m_s=r["U0"], t0=m["t0"], t1=m["t1"], zS_mm=1e3 * m["zS"],
+                                 zL_mm=1e3 * m["zL"], H_mm=1e3 * m["H"], zmax_mm=1e3 * m["zmax"], zS_norm=zs,
+                                 zL_norm=zl, D=D, hBN_over_hT=hb, bottom_species=m["bottom"]))
+        if len(wins) >= 2:
+            last, prev = [normalized(m, a.normalize) for m in wins[-2:]][::-1]
+            done = os.path.join(r["dir"], "DONE")
+            summary.append(dict(law=r["law"], U0_m_s=r["U0"], t_end=wins[-1]["t1"],
+                                plateau=steady(wins, a.tmin, a.tol, a.normalize), zS_norm=last[0], zL_norm=last[1],
+                                D=last[2], D_prev=prev[2], hBN_over_hT=last[3], bottom_species=wins[-1]["bottom"],
+                                bottom_share=wins[-1]["bottom_share"], zS_mm=1e3 * wins[-1]["zS"],
+                                zL_mm=1e3 * wins[-1]["zL"], zmax_mm=1e3 * wins[-1]["zmax"], H_mm=1e3 * wins[-1]["H"],
+                                finished=os.path.exists(done)))
+    for law in laws_of(runs):
+        rows = [s for s in summary if s["law"] == law]
+        xs = [s["U0_m_s"] for s in rows]
+        c1 = li.crossing(xs, [s["D"] for s in rows], 0.0) if len(rows) >= 2 else None
+        c0 = li.crossing(xs, [s["D_prev"] for s in rows], 0.0) if len(rows) >= 2 else None
+        est = (c0 + c1) / 2 if c0 is not None and c1 is not None else c1
+        res = model[law][1]
+        # bottom-layer species change (1: small at the bottom, 2: large at the bottom)
+        swap = None
+        srt = sorted(rows, key=lambda s: s["U0_m_s"])
+        for s0, s1 in zip(srt, srt[1:]):
+            if s0["bottom_species"] == 1 and s1["bottom_species"] == 2:
+                swap = "%.4g-%.4g" % (s0["U0_m_s"], s1["U0_m_s"])
+        inv.append(dict(law=law, points=len(rows), U_inv_heights_m_s=est,
+                        halfrange_m_s=abs(c1 - c0) / 2 if c0 is not None and c1 is not None else None,
+                        last_window_m_s=c1, previous_window_m_s=c0, bottom_species_swap_between_m_s=swap,
+                        measured_m_s=li.MEASURED, thesis_m_s=li.THESIS.get(law),
+                        tool_m_s=res.get("U_inv") if res.get("found", True) else None))
+
+    def write(name, rows):
+        if not rows:
+            return
+        path = os.path.join(a.out, name)
+        with open(path, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+            w.writeheader()
+            w.writerows(rows)
+        print("[heights] wrote %s" % os.path.relpath(path, repo))
+    write("heights_windows.csv", win_rows)
+    write("heights_summary.csv", summary)
+    write("heights_inversion.csv", inv)
+    for s in summary:
+        print("[heights] %s U0 %.2f cm/s t %.2f s: H_S/H_max %.3f H_L/H_max %.3f D %+.4f (prev %+.4f) "
+              "h_BN/h_T %.3f bottom %d%s" % (s["law"], 100 * s["U0_m_s"], s["t_end"], s["zS_norm"], s["zL_norm"],
+                                             s["D"], s["D_prev"], s["hBN_over_hT"], s["bottom_species"],
+                                             "" if s["plateau"] else "  (no plateau yet)"))
+    for e in inv:
+        def cm(v):
+            return "%.3f" % (100 * v) if v is not None else "none"
+        print("[heights] %s: U_inv by mean heights %s +- %s cm/s (J&F %s, thesis %s, fluidbed-tool %s)" % (
+            e["law"], cm(e["U_inv_heights_m_s"]), cm(e["halfrange_m_s"]), cm(e["measured_m_s"]),
+            cm(e["thesis_m_s"]), cm(e["tool_m_s"])))
+    plots(a, runs, summary)
+
+
+def laws_of(runs):
+    return list(dict.fromkeys(r["law"] for r in runs))
+
+
+def plots(a, runs, summary):
+    import fluidbed_plotlib as fp
+    plt = fp.pyplot()
+    have = [r for r in runs if r.get("wins")]
+    if not have:
+        return
+    # Fig. 3-1 insets: mean heights against time
+    n = len(have)
+    fig, axs = plt.subplots(1, n, figsize=(3.2 * n, 3.2), squeeze=False, sharey=True)
+    for ax, r in zip(axs[0], have):
+        s = heights_series(r["dir"])
+        t = [x["t"] for x in s]
+        ax.plot(t, [1e3 * x["zS"] for x in s], color="tab:green", lw=1, label="small (193 um glass)")
+        ax.plot(t, [1e3 * x["zL"] for x in s], color="tab:red", lw=1, label="large (778 um carbon)")
+        ax.plot(t, [1e3 * x["zmax"] for x in s], color="0.6", lw=0.8, label="highest particle")
+        ax.set_title("%s, U0 %.2f cm/s" % (r["law"], 100 * r["U0"]), fontsize=9)
+        ax.set_xlabel("t (s)")
+    axs[0][0].set_ylabel("mean height (mm)")
+    axs[0][0].legend(fontsize=7)
+    fp.save(fig, os.path.join(a.out, "heights_vs_time.png"))
+    # Fig. 3-2a/b: normalized mean heights and bottom-layer height against U0
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 3.6))
+    for law in laws_of(runs):
+        rows = sorted((s for s in summary if s["law"] == law), key=lambda s: s["U0_m_s"])
+        u = [100 * s["U0_m_s"] for s in rows]
+        ax1.plot(u, [s["zS_norm"] for s in rows], "o-", color="tab:green", label="small, %s" % law)
+        ax1.plot(u, [s["zL_norm"] for s in rows], "s-", color="tab:red", label="large, %s" % law)
+        ax2.plot(u, [s["hBN_over_hT"] for s in rows], "o-", label=law)
+    for ax in (ax1, ax2):
+        ax.axvline(100 * li.MEASURED, color="0.5", ls=":", label="Jean & Fan U_inv")
+        ax.set_xlabel("U0 (cm/s)")
+    ax1.set_ylabel("mean height / H_max")
+    ax2.set_ylabel("h_BN / h_T")
+    ax1.legend(fontsize=7)
+    fp.save(fig, os.path.join(a.out, "heights_vs_u0.png"))
+    # Fig. 3-1: snapshots from the last dump of each run
+    dumps = []
+    for r in have:
+        ds = sorted(glob.glob(os.path.join(r["dir"], "dump.force-ratio.*")), key=lambda p: int(p.rsplit(".", 1)[1]))
+        if ds:
+            dumps.append((r, ds[-1]))
+    if dumps:
+        fig, axs = plt.subplots(1, len(dumps), figsize=(1.6 * len(dumps), 4.5), squeeze=False)
+        for ax, (r, path) in zip(axs[0], dumps):
+            atoms = read_dump(path)
+            for typ, col in ((1, "tab:green"), (2, "tab:red")):
+                sel = [x for x in atoms if int(x["type"]) == typ]
+                ax.scatter([1e3 * x["x"] for x in sel], [1e3 * x["z"] for x in sel], s=0.3 if typ == 1 else 4,
+                           color=col, linewidths=0)
+            ax.set_aspect("equal")
+            ax.set_xlim(0, 1e3 * li.MIX["W"])
+            ax.set_ylim(0, max(1e3 * x["z"] for x in atoms) * 1.05)
+            step = int(path.rsplit(".", 1)[1])
+            ax.set_title("%.2f cm/s\nt %.2f s" % (100 * r["U0"], step * a.dt), fontsize=8)
+            ax.set_xticks([])
+        axs[0][0].set_ylabel("z (mm)")
+        fp.save(fig, os.path.join(a.out, "snapshots.png"))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
