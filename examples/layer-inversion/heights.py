@@ -188,6 +188,7 @@ def main():
     p.add_argument("--dt", type=float, default=4.455e-6)
     p.add_argument("--every", type=int, default=11)
     p.add_argument("--dump-every", type=float, default=0.5, help="dump interval, s (snapshots)")
+    p.add_argument("--restart-every", type=float, default=0.05, help="restart interval, s (the two latest are kept)")
     p.add_argument("--np", type=int, default=1, help="MPI ranks per run")
     p.add_argument("--jobs", type=int, default=2, help="runs at the same time")
     p.add_argument("--out", default=os.path.join(here, "output", "heights"))
@@ -211,7 +212,7 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     nthermo = a.every * max(1, int(round(1e-3 / (a.dt * a.every))))
     nsteps = nthermo * int(math.ceil(a.tend / (a.dt * nthermo)))
-    nrestart = nthermo * max(1, int(round(0.05 / (a.dt * nthermo))))
+    nrestart = nthermo * max(1, int(round(a.restart_every / (a.dt * nthermo))))
     ndump = nthermo * max(1, int(round(a.dump_every / (a.dt * nthermo))))
     nL, nS, Vs = li.counts(a.nlarge)
 
