@@ -136,6 +136,20 @@ def ergun_dpdz(u0, eps, d, mu, rho):
     return 150 * mu * u0 * (1 - eps) ** 2 / (eps ** 3 * d * d) + 1.75 * rho * u0 * u0 * (1 - eps) / (eps ** 3 * d)
 
 
+def material(pot):
+    """{name: value} of the plain-number variables of potentials/<pot> (rhop, dv, rhof, muf, ...)."""
+    out = {}
+    with open(os.path.join(repo, "potentials", pot)) as f:
+        for line in f:
+            v = line.split("#", 1)[0].split()
+            if len(v) >= 4 and v[0] == "variable" and v[2] == "equal":
+                try:
+                    out[v[1]] = float(v[3])
+                except ValueError:
+                    pass
+    return out
+
+
 def sphericity(ar):
     """Wadell sphericity of a spheroid of aspect ratio ar (closed-form surface)."""
     if abs(ar - 1) < 1e-12:

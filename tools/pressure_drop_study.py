@@ -35,20 +35,6 @@ import fluidbed_study as fs  # noqa: E402
 import shape_mixing_study as sm  # noqa: E402
 
 
-def material(pot):
-    """{name: value} of the plain-number variables of potentials/<pot> (rhop, dv, rhof, muf, ...)."""
-    out = {}
-    with open(os.path.join(fs.repo, "potentials", pot)) as f:
-        for line in f:
-            v = line.split("#", 1)[0].split()
-            if len(v) >= 4 and v[0] == "variable" and v[2] == "equal":
-                try:
-                    out[v[1]] = float(v[3])
-                except ValueError:
-                    pass
-    return out
-
-
 def beds(args):
     """[(name, AR, x1 or None, config)]: the spheres, then per AR the mono-component and the binary bed."""
     out = [("spheres", 1.0, 1.0, "mixed")]
@@ -80,7 +66,7 @@ def run_all(args, spec, log):
 
 
 def reduce(args, spec):
-    mat = material(spec.pot)
+    mat = fs.material(spec.pot)
     rows = []
     for name, ar, x1, config in beds(args):
         for u in args.us:

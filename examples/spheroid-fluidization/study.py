@@ -41,8 +41,9 @@ sys.path.insert(0, os.path.join(repo, "tools"))
 import fluidbed_study as fs  # noqa: E402  (shared runner helpers: lmp command, series, statistics)
 from fluidbed_study import mean, sd, sphericity, umf_from_curve  # noqa: E402
 
-# thesis Table 4-2 (potentials/thesis-ch4-liquid-mono-spheroids.lmp)
-P = dict(rhop=2160.3, dv=9.525e-3, rhof=1000.0, mu=1.0e-3, W=0.127, D=4 * 9.525e-3, N=4500)
+# thesis Table 4-2, from the decks' parameter file (its slot thickness D = 4 dv is an expression there)
+_M = fs.material("thesis-ch4-liquid-mono-spheroids.lmp")
+P = dict(rhop=_M["rhop"], dv=_M["dv"], rhof=_M["rhof"], mu=_M["muf"], W=_M["W"], D=4 * _M["dv"], N=int(_M["N"]))
 AR_ALL = [1.0, 0.28, 3.5, 0.5, 2.5, 5.33, 1.5, 0.75]   # in the order they run
 U0_DEFAULT = [0.02, 0.04, 0.055, 0.07, 0.1, 0.15, 0.2, 0.251, 0.316]
 # thesis numbers quoted in the text of Ch. 4 (the figures' data are not tabulated)

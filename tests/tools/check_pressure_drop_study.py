@@ -66,7 +66,7 @@ with tempfile.TemporaryDirectory() as tmp:
         checks.close(r["dpW"], curve(bed, u), "%s U %g: dp/W = the window mean" % (bed, u), atol=1e-9)
         checks.close(r["dpW_sd"], sd_want, "%s U %g: sd of dp/W" % (bed, u), rtol=1e-6)
         checks.true(r["samples"] == 25, "%s U %g: 25 samples in (tavg, tend]" % (bed, u))
-    mat = pds.material(spec.pot)
+    mat = fs.material(spec.pot)
     for u in US:
         r = by[("spheres", u)]
         d, mu, rho = mat["dv"], mat["muf"], mat["rhof"]
