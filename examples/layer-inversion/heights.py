@@ -48,21 +48,6 @@ U0_DEFAULT = [0.0034, 0.006, 0.010, 0.015, 0.017]
 RATE = 3.0e6
 
 
-def read_files(d, prefix):
-    """Rows of <prefix>.<step>.txt (continuations merged, duplicates dropped), as dicts."""
-    files = sorted(glob.glob(os.path.join(d, prefix + ".*.txt")), key=lambda p: int(p.rsplit(".", 2)[1]))
-    names, rows = None, {}
-    for f in files:
-        for line in open(f):
-            if line.startswith("# TimeStep"):
-                names = line[2:].split()
-            elif line.strip() and not line.startswith("#"):
-                v = [float(x) for x in line.split()]
-                if names and len(v) == len(names):
-                    rows[int(v[0])] = dict(zip(names, v))
-    return [rows[k] for k in sorted(rows)]
-
-
 # columns of the heights file (in.force-ratio, heights 1; compute fluidbed/segregation's vector)
 COLS = {"H": "c_seg[1]", "hBN": "c_seg[2]", "hTP": "c_seg[3]", "bottom": "c_seg[4]", "zS": "c_seg[5]",
         "zL": "c_seg[6]", "entS": "c_seg[11]", "entL": "c_seg[12]", "zmax": "c_zmax"}
@@ -70,7 +55,7 @@ COLS = {"H": "c_seg[1]", "hBN": "c_seg[2]", "hTP": "c_seg[3]", "bottom": "c_seg[
 
 def heights_series(d):
     out = []
-    for r in read_files(d, "heights"):
+    for r in li.read_rows(d, "heights"):
         row = {"t": r["v_t"]}
         row.update({k: r[c] for k, c in COLS.items()})
         out.append(row)
@@ -332,26 +317,16 @@ def analyse(a, runs, model):
                         measured_m_s=li.MEASURED, thesis_m_s=li.THESIS.get(law),
                         tool_m_s=res.get("U_inv") if res.get("found", True) else None))
 
-    def write(name, rows):
-        if not rows:
-            return
-        path = os.path.join(a.out, name)
-        with open(path, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-            w.writeheader()
-            w.writerows(rows)
-        print("[heights] wrote %s" % os.path.relpath(path, repo))
-    write("heights_windows.csv", win_rows)
-    write("heights_summary.csv", summary)
-    write("heights_inversion.csv", inv)
+    li.write_csv(a.out, "heights_windows.csv", win_rows, "heights")
+    li.write_csv(a.out, "heights_summary.csv", summary, "heights")
+    li.write_csv(a.out, "heights_inversion.csv", inv, "heights")
     for s in summary:
         print("[heights] %s U0 %.2f cm/s t %.2f s: H_S/H_max %.3f H_L/H_max %.3f D %+.4f (prev %+.4f) "
               "h_BN/h_T %.3f bottom %d%s" % (s["law"], 100 * s["U0_m_s"], s["t_end"], s["zS_norm"], s["zL_norm"],
                                              s["D"], s["D_prev"], s["hBN_over_hT"], s["bottom_species"],
                                              "" if s["plateau"] else "  (no plateau yet)"))
+    cm = li.cm
     for e in inv:
-        def cm(v):
-            return "%.3f" % (100 * v) if v is not None else "none"
         print("[heights] %s: U_inv by mean heights %s +- %s cm/s (J&F %s, thesis %s, fluidbed-tool %s)" % (
             e["law"], cm(e["U_inv_heights_m_s"]), cm(e["halfrange_m_s"]), cm(e["measured_m_s"]),
             cm(e["thesis_m_s"]), cm(e["tool_m_s"])))

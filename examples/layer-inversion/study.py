@@ -94,9 +94,10 @@ def latest_restart(d):
     return max(rs)[1] if rs else None
 
 
-def read_series(d):
-    """Rows of the series.<step>.txt files of a run (continuations appended, duplicates dropped)."""
-    files = sorted(glob.glob(os.path.join(d, "series.*.txt")), key=lambda p: int(p.rsplit(".", 2)[1]))
+def read_rows(d, prefix):
+    """Rows of the <prefix>.<step>.txt files of a run (fix ave/time output; continuations after a restart are
+    named after their first step and merged, duplicate steps dropped), as dicts by column name."""
+    files = sorted(glob.glob(os.path.join(d, prefix + ".*.txt")), key=lambda p: int(p.rsplit(".", 2)[1]))
     names, rows = None, {}
     for f in files:
         for line in open(f):
@@ -104,8 +105,31 @@ def read_series(d):
                 names = line[2:].split()
             elif line.strip() and not line.startswith("#"):
                 v = [float(x) for x in line.split()]
-                rows[int(v[0])] = dict(zip(names, v))
+                if names and len(v) == len(names):
+                    rows[int(v[0])] = dict(zip(names, v))
     return [rows[k] for k in sorted(rows)]
+
+
+def read_series(d):
+    """Rows of the series.<step>.txt files of a run."""
+    return read_rows(d, "series")
+
+
+def write_csv(out, name, rows, tag="study"):
+    """rows (dicts with the same keys) to out/name; nothing for no rows."""
+    if not rows:
+        return
+    path = os.path.join(out, name)
+    with open(path, "w", newline="") as f:
+        wr = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        wr.writeheader()
+        wr.writerows(rows)
+    print("[%s] wrote %s" % (tag, os.path.relpath(path, repo)))
+
+
+def cm(v):
+    """A velocity in m/s as cm/s text, or "none"."""
+    return "%.3f" % (100 * v) if v is not None else "none"
 
 
 def windows(series, tskip, nwin):
@@ -312,21 +336,10 @@ def main():
             entry[est + "_windows"] = ";".join("%.5g" % c if c is not None else "none" for c in cs)
         inv.append(entry)
 
-    def write(name, rows):
-        if not rows:
-            return
-        path = os.path.join(a.out, name)
-        with open(path, "w", newline="") as f:
-            wr = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-            wr.writeheader()
-            wr.writerows(rows)
-        print("[study] wrote %s" % os.path.relpath(path, repo))
-    write("force_ratio.csv", table)
-    write("force_ratio_summary.csv", summary)
-    write("inversion.csv", inv)
+    write_csv(a.out, "force_ratio.csv", table)
+    write_csv(a.out, "force_ratio_summary.csv", summary)
+    write_csv(a.out, "inversion.csv", inv)
     for e in inv:
-        def cm(v):
-            return "%.3f" % (100 * v) if v is not None else "none"
         print("[study] %s: U_inv (cm/s) force ratio %s +- %s, vs U0-vbar %s +- %s, equal-velocity ratio %s +- %s, "
               "vs U0-vbar %s +- %s, drift %s +- %s; tool %s, thesis %s, Jean & Fan %s" % (
                   e["law"], cm(e["ratio_m_s"]), cm(e["ratio_halfrange_m_s"]), cm(e["ratio_vs_Urel_m_s"]),
