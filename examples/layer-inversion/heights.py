@@ -17,7 +17,8 @@ their difference. The normalized bottom-layer height h_BN/h_T (Fig. 3-2b) and th
 reported per U0: at the inversion the bottom layer changes species.
 
 Resumable: a run writes restart files every ~0.05 s (the two latest are kept); a rerun skips finished runs
-and continues the others from their last restart; --save-carry copies what a later machine needs to
+and continues the others from their last restart (a run without a plateau by --tend continues when --tend is
+raised); --save-carry copies what a later machine needs to
 continue (the latest restart, compressed, and the output so far) to carry/heights, and a run whose
 output is missing is restored from there. Writes <out>/heights_summary.csv (one row per law and U0),
 heights_windows.csv, heights_inversion.csv and the plots heights_vs_time.png (Fig. 3-1 insets),
@@ -216,7 +217,12 @@ def main():
         restore_carry(r, log)
 
     def finished(r):
-        return os.path.exists(os.path.join(r["dir"], "DONE"))
+        """DONE with a plateau, or without one at this --tend (a longer --tend continues such a run)."""
+        path = os.path.join(r["dir"], "DONE")
+        if not os.path.exists(path):
+            return False
+        words = open(path).read().split()
+        return words[1] == "True" or float(words[3]) >= nsteps * a.dt - 0.5 * nthermo * a.dt
     todo = [r for r in runs if not finished(r)]
     cost = (nL + nS) * nsteps / RATE
     log("Jean & Fan mixture I: %d large + %d small particles, %d runs of up to %.2f s (%d steps of %.3g s), "
@@ -233,6 +239,8 @@ def main():
             while pending and len(active) < a.jobs:
                 r = pending.pop(0)
                 os.makedirs(r["dir"], exist_ok=True)
+                if os.path.exists(os.path.join(r["dir"], "DONE")):  # no plateau by an earlier --tend: continue
+                    os.remove(os.path.join(r["dir"], "DONE"))
                 v = dict(U0=r["U0"], law=li.deck_law(r["law"]), phi0="%.5f" % r["phi0"], nlarge=a.nlarge, dt=a.dt,
                          every=a.every, nsteps=nsteps, nthermo=nthermo, nrestart=nrestart, nprof=nrestart,
                          ndump=ndump, heights=1, outdir=r["dir"], potdir=os.path.join(repo, "potentials"))

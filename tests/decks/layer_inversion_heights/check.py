@@ -11,8 +11,9 @@ code under test):
   * the analysis: heights_windows.csv has one row per complete window (3 of 0.004 s), D = (H_L - H_S) /
     H_max of every row is recomputed from its own columns, a run that did not meet the plateau test is
     recorded as such (DONE: steady False, at t_end), the plots are written;
-  * restartability: a second call finds both runs finished and starts nothing; a run interrupted after
-    its first restart continues from it to the same number of output rows.
+  * restartability: a second call finds both runs finished and starts nothing; a run cut back to its
+    second-latest restart continues from it to the same rows with the same values; a longer --tend
+    continues the runs that ended without a plateau.
 """
 import csv
 import glob
@@ -153,4 +154,15 @@ if d:
             for k in ("c_seg[1]", "c_seg[5]", "c_seg[6]", "c_zmax"):
                 checks.close(again[s][k], full[s][k], "step %d %s: the resumed run equals the uninterrupted one" % (s, k),
                              rtol=1e-6)
+
+# a longer --tend continues the runs that ended without a plateau, from their last restart
+cmd4 = [c if c != "0.012" else "0.016" for c in cmd]
+p4 = subprocess.run(cmd4, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
+                    timeout=900)
+print(p4.stdout[-1500:])
+checks.true(p4.returncode == 0 and p4.stdout.count("(resume from restart.2860)") == 2,
+            "--tend 0.016 continues both runs from restart.2860")
+for d in runs:
+    last = max(int(r["TimeStep"]) for f in glob.glob(os.path.join(d, "heights.*.txt")) for r in rows_of(f))
+    checks.true(last == 3740, "%s: rows up to step 3740 = 0.016 s (%d)" % (os.path.basename(d), last))
 sys.exit(checks.report())
