@@ -302,7 +302,8 @@ def analyse(a, runs, model):
             done = os.path.join(r["dir"], "DONE")
             summary.append(dict(law=r["law"], U0_m_s=r["U0"], t_end=wins[-1]["t1"],
                                 plateau=steady(wins, a.tmin, a.tol, a.normalize), zS_norm=last[0], zL_norm=last[1],
-                                D=last[2], D_prev=prev[2], hBN_over_hT=last[3], bottom_species=wins[-1]["bottom"],
+                                D=last[2], D_prev=prev[2], dD_dt_per_s=(last[2] - prev[2]) / a.window,
+                                hBN_over_hT=last[3], bottom_species=wins[-1]["bottom"],
                                 bottom_share=wins[-1]["bottom_share"], zS_mm=1e3 * wins[-1]["zS"],
                                 zL_mm=1e3 * wins[-1]["zL"], zmax_mm=1e3 * wins[-1]["zmax"], H_mm=1e3 * wins[-1]["H"],
                                 finished=os.path.exists(done)))
@@ -329,9 +330,9 @@ def analyse(a, runs, model):
     li.write_csv(a.out, "heights_summary.csv", summary, "heights")
     li.write_csv(a.out, "heights_inversion.csv", inv, "heights")
     for s in summary:
-        print("[heights] %s U0 %.2f cm/s t %.2f s: H_S/H_max %.3f H_L/H_max %.3f D %+.4f (prev %+.4f) "
+        print("[heights] %s U0 %.2f cm/s t %.2f s: H_S/H_max %.3f H_L/H_max %.3f D %+.4f (prev %+.4f, dD/dt %+.3f/s) "
               "h_BN/h_T %.3f bottom %d%s" % (s["law"], 100 * s["U0_m_s"], s["t_end"], s["zS_norm"], s["zL_norm"],
-                                             s["D"], s["D_prev"], s["hBN_over_hT"], s["bottom_species"],
+                                             s["D"], s["D_prev"], s["dD_dt_per_s"], s["hBN_over_hT"], s["bottom_species"],
                                              "" if s["plateau"] else "  (no plateau yet)"))
     cm = li.cm
     for e in inv:

@@ -96,4 +96,5 @@ with tempfile.TemporaryDirectory() as tmp:
     if s2:
         checks.close(float(s2[0]["D"]) - float(s2[0]["D_prev"]), -2 * 0.8 * 0.25 / 10.0,
                      "its D moves by -2 x 0.8 mm/s x 0.25 s / 10 mm per window", rtol=1e-3)
+        checks.close(float(s2[0]["dD_dt_per_s"]), -2 * 0.8 / 10.0, "dD/dt = -2 x 0.8 mm/s / 10 mm", rtol=1e-3)
 sys.exit(checks.report())
