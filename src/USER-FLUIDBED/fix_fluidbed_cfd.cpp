@@ -196,12 +196,29 @@ void FixFluidbedCFD::deposit_particles()
   particles.begin(block.size(), coupled->nspecies(), nlocal);
   double nentr = 0.0;
   double moment[3] = {0.0, 0.0, 0.0};  // coupled particles below the outlet: count, sum V, sum V (z - z_lo)
+  // a coupled particle may not cross more than the smallest cell edge (of the resolved directions) in one
+  // coupling interval: the mapping would skip cells, and no physical bed moves so fast; it is how a DEM
+  // blow-up (a contact that the time step does not resolve) shows itself, before the fluid diverges
+  double **v = atom->v;
+  const double dtf = every * update->dt;
+  double hmin = 0.0;
+  for (int d = 0; d < 3; d++)
+    if (grid.n[d] > 1 && (hmin == 0.0 || grid.h[d] < hmin)) hmin = grid.h[d];
+  const double vlim2 = hmin > 0.0 && dtf > 0.0 ? (hmin / dtf) * (hmin / dtf) : 0.0;
   for (int i = 0; i < nlocal; i++) {
     const int s = coupled->species_of(i);
     if (s < 0) {
       particles.skip();
       continue;
     }
+    const double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+    if (vlim2 > 0.0 && !(v2 <= vlim2))
+      rank_error.set(fmt::format(
+          "Fix fluidbed/cfd: particle {} at ({:.6g}, {:.6g}, {:.6g}) has speed {:.4g}, so it crosses more than the "
+          "smallest fluid cell edge {:.4g} in one coupling interval every*dt = {:.4g} (at most {:.4g}): the DEM has "
+          "most likely blown up (a contact not resolved by the time step: reduce timestep), or the coupling "
+          "interval is too long (reduce every)",
+          atom->tag[i], x[i][0], x[i][1], x[i][2], std::sqrt(v2), hmin, dtf, hmin / dtf));
     if (x[i][2] >= grid.hi(2)) {
       nentr += 1.0;
       particles.skip();
@@ -289,7 +306,18 @@ void FixFluidbedCFD::solve_fluid(const double *kcoef)
       }
     }
   } catch (std::exception &e) {
-    error->all(FLERR, "Fix fluidbed/cfd {}: {} at step {}", id, e.what(), update->ntimestep);
+    // (collective: the solver throws on every rank) name the fastest coupled particle, so that a DEM
+    // blow-up is told apart from a fluid instability
+    double vmax = 0.0, vall = 0.0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (coupled->species_of(i) >= 0)
+        vmax = std::max(vmax, std::sqrt(atom->v[i][0] * atom->v[i][0] + atom->v[i][1] * atom->v[i][1] +
+                                        atom->v[i][2] * atom->v[i][2]));
+    MPI_Allreduce(&vmax, &vall, 1, MPI_DOUBLE, MPI_MAX, world);
+    error->all(FLERR,
+               "Fix fluidbed/cfd {}: {} at step {} (fluid CFL number of the last step {:.3g}; the fastest coupled "
+               "particle has speed {:.4g}: particles far faster than the flow mean a DEM blow-up, reduce timestep)",
+               id, e.what(), update->ntimestep, report.cfl, vall);
   }
   if (!report.converged && comm->me == 0)
     error->warning(FLERR, "Fix fluidbed/cfd: pressure solve stopped at maxiter {} with residual {:.3g} > tol {:.3g}",
@@ -297,7 +325,8 @@ void FixFluidbedCFD::solve_fluid(const double *kcoef)
   if (report.cfl > 0.5 && !warned_cfl && comm->me == 0) {
     error->warning(FLERR,
                    "Fix fluidbed/cfd: fluid CFL number {:.3g} > 0.5 with every*dt = {:.3g}: the explicit convection "
-                   "may be unstable; reduce 'every'",
+                   "may be unstable; reduce 'every' (unless particles much faster than the flow drive it: a DEM "
+                   "blow-up, reduce timestep)",
                    report.cfl, dtf);
     warned_cfl = 1;
   }

@@ -76,6 +76,10 @@ CASES = [
      "fix d all fluidbed/drag c difelice\nrun 0\n", "inlet variable nope does not exist"),
     ("cfd_particle_outside_grid", SPHERES + "fix c all fluidbed/cfd 2 2 4 density 1000 viscosity 1e-3 "
      "bounds 0.6 1 0 1 0 1\nfix d all fluidbed/drag c difelice\nrun 0\n", "is outside the fluid grid"),
+    # a DEM blow-up (or a far too long coupling interval): a particle crossing more than a cell per fluid step
+    ("cfd_particle_too_fast", SPHERES + "velocity all set 0 0 1000\ntimestep 1e-3\nfix c all fluidbed/cfd 2 2 4 "
+     "density 1000 viscosity 1e-3 every 1\nfix d all fluidbed/drag c difelice\nrun 0\n",
+     "has speed 1000, so it crosses more than the smallest fluid cell edge 0.25 in one coupling interval"),
     ("cfd_halo_zero", SPHERES + "fix c all fluidbed/cfd 2 2 4 density 1000 viscosity 1e-3 halo 0\n",
      "halo 0 must be auto or >= 1 cells"),
     ("drag_unknown_law", SPHERES + "fix c all fluidbed/cfd 2 2 4 density 1000 viscosity 1e-3\n"
