@@ -371,13 +371,19 @@ def plots(a, runs, summary):
     for law in laws_of(runs):
         rows = sorted((s for s in summary if s["law"] == law), key=lambda s: s["U0_m_s"])
         u = [100 * s["U0_m_s"] for s in rows]
-        ax1.plot(u, [s["zS_norm"] for s in rows], "o-", color="tab:green", label="small, %s" % law)
-        ax1.plot(u, [s["zL_norm"] for s in rows], "s-", color="tab:red", label="large, %s" % law)
-        ax2.plot(u, [s["hBN_over_hT"] for s in rows], "o-", label=law)
+        ax1.plot(u, [s["zS_norm"] for s in rows], "-", color="tab:green", label="small, %s" % law)
+        ax1.plot(u, [s["zL_norm"] for s in rows], "-", color="tab:red", label="large, %s" % law)
+        ax2.plot(u, [s["hBN_over_hT"] for s in rows], "-", color="tab:blue", label=law)
+        # filled markers: a plateau; open: the run has not reached one (its last window)
+        for s, x in zip(rows, u):
+            fill = "full" if s["plateau"] else "none"
+            ax1.plot([x], [s["zS_norm"]], "o", color="tab:green", fillstyle=fill)
+            ax1.plot([x], [s["zL_norm"]], "s", color="tab:red", fillstyle=fill)
+            ax2.plot([x], [s["hBN_over_hT"]], "o", color="tab:blue", fillstyle=fill)
     for ax in (ax1, ax2):
         ax.axvline(100 * li.MEASURED, color="0.5", ls=":", label="Jean & Fan U_inv")
         ax.set_xlabel("U0 (cm/s)")
-    ax1.set_ylabel("mean height / H_max")
+    ax1.set_ylabel("mean height / H_max (open: no plateau yet)")
     ax2.set_ylabel("h_BN / h_T")
     ax1.legend(fontsize=7)
     fp.save(fig, os.path.join(a.out, "heights_vs_u0.png"))
