@@ -316,7 +316,7 @@ def analyse(a, runs, model):
         res = model[law][1]
         # bottom-layer species change (1: small at the bottom, 2: large at the bottom)
         swap = None
-        srt = sorted(rows, key=lambda s: s["U0_m_s"])
+        srt = sorted((s for s in rows if s["bottom_species"] in (1, 2)), key=lambda s: s["U0_m_s"])  # with a bottom layer
         for s0, s1 in zip(srt, srt[1:]):
             if s0["bottom_species"] == 1 and s1["bottom_species"] == 2:
                 swap = "%.4g-%.4g" % (s0["U0_m_s"], s1["U0_m_s"])

@@ -2,14 +2,15 @@
 """examples/layer-inversion/heights.py --analyse: the mean-height measure's reduction, on synthetic run
 directories made here (values chosen here, not produced by the code under test).
 
-Three runs of rong2014 at U0 = 0.6, 1.0 and 1.5 cm/s, 2 s of rows every 0.01 s with H_max = 10 mm, a
+Four runs of rong2014 at U0 = 0.6, 1.0, 1.2 and 1.5 cm/s, 2 s of rows every 0.01 s with H_max = 10 mm, a
 constant H_S and H_L per run (the plateau) except a first transient second, and a bottom layer of the
-small beads at 0.6 and 1.0 cm/s, of the large particles at 1.5 cm/s. Expected, by hand:
-  * windows of 0.25 s: 8 per run; D = (H_L - H_S)/H_max of the last window = +0.10, +0.02, -0.10;
+small beads at 0.6 and 1.0 cm/s, none at 1.2 cm/s, of the large particles at 1.5 cm/s. Expected, by hand:
+  * windows of 0.25 s: 8 per run; D = (H_L - H_S)/H_max of the last window = +0.10, +0.02, -0.01, -0.10;
   * the plateau test (tmin 1 s, tol 0.01) holds for every run (the last two windows are equal);
-  * U_inv = where D crosses 0, between 1.0 (D +0.02) and 1.5 cm/s (D -0.10):
-    1.0 + 0.5 * 0.02/0.12 = 1.08333 cm/s, with a half-range of 0 (the window before has the same D);
-  * the bottom species changes between 1.0 and 1.5 cm/s; h_BN/h_T = 0.3 / 0.2 / 0.25 (h_BN / H);
+  * U_inv = where D crosses 0, between 1.0 (D +0.02) and 1.2 cm/s (D -0.01):
+    1.0 + 0.2 * 0.02/0.03 = 1.13333 cm/s, with a half-range of 0 (the window before has the same D);
+  * the bottom species changes between 1.0 and 1.5 cm/s (the run without a bottom layer is skipped);
+    h_BN/h_T = 0.3 / 0.2 / 0 / 0.25 (h_BN / H);
   * a run whose heights move by 0.2 mm per window after tmin has no plateau.
 """
 import csv
@@ -29,7 +30,8 @@ HEADER = ("# Time-averaged data for fix segseries\n# TimeStep v_t c_seg[1] c_seg
           "c_seg[6] c_seg[7] c_seg[8] c_seg[11] c_seg[12] c_zmax\n")
 dt = 4.455e-6
 # U0 (m/s) -> (H_S mm, H_L mm, h_BN mm, bottom species, drift of both heights per s after 1 s, mm)
-RUNS = {0.006: (4.5, 5.5, 3.0, 1, 0.0), 0.010: (4.9, 5.1, 2.0, 1, 0.0), 0.015: (5.5, 4.5, 2.5, 2, 0.0)}
+RUNS = {0.006: (4.5, 5.5, 3.0, 1, 0.0), 0.010: (4.9, 5.1, 2.0, 1, 0.0), 0.012: (5.05, 4.95, 0.0, 0, 0.0),
+        0.015: (5.5, 4.5, 2.5, 2, 0.0)}
 
 
 def write_run(d, zs, zl, hbn, bottom, drift):
@@ -61,7 +63,7 @@ with tempfile.TemporaryDirectory() as tmp:
     print(p.stdout[-2500:])
     checks.true(p.returncode == 0, "heights.py --analyse exits 0 (%d)" % p.returncode)
     wins = list(csv.DictReader(open(os.path.join(out, "heights_windows.csv"))))
-    checks.true(len(wins) == 3 * 8, "8 windows of 0.25 s per run (%d rows)" % len(wins))
+    checks.true(len(wins) == 4 * 8, "8 windows of 0.25 s per run (%d rows)" % len(wins))
     summ = {round(float(r["U0_m_s"]), 4): r for r in csv.DictReader(open(os.path.join(out, "heights_summary.csv")))}
     for u, (zs, zl, hbn, bottom, _) in RUNS.items():
         r = summ.get(round(u, 4))
@@ -76,7 +78,7 @@ with tempfile.TemporaryDirectory() as tmp:
     inv = list(csv.DictReader(open(os.path.join(out, "heights_inversion.csv"))))
     checks.true(len(inv) == 1, "one inversion row")
     if inv:
-        checks.close(float(inv[0]["U_inv_heights_m_s"]), 0.010 + 0.005 * 0.02 / 0.12, "U_inv where D crosses 0",
+        checks.close(float(inv[0]["U_inv_heights_m_s"]), 0.010 + 0.002 * 0.02 / 0.03, "U_inv where D crosses 0",
                      rtol=1e-4)
         checks.close(float(inv[0]["halfrange_m_s"]), 0.0, "its half-range (the two last windows agree)", atol=1e-7)
         checks.true(inv[0]["bottom_species_swap_between_m_s"] == "0.01-0.015",
