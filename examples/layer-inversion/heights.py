@@ -27,6 +27,9 @@ heights_vs_u0.png (Fig. 3-2a/b) and snapshots.png (Fig. 3-1, from the last dump 
   examples/layer-inversion/heights.py --u0 0.006,0.015              # two velocities, rong2014
   examples/layer-inversion/heights.py --estimate                    # runs and estimated wall time
   examples/layer-inversion/heights.py --analyse                     # CSV + plots from what has run
+
+With the default --out the CSVs, plots and the runs' text output are also copied to results/heights-quick
+(committed; --no-publish: not).
 """
 import argparse
 import csv
@@ -41,6 +44,7 @@ import sys
 import time
 
 import study as li  # the force-ratio study's bed, runs and fluidbed-tool helpers
+import fluidbed_study as fs  # noqa: E402  (tools/: publish; study.py put tools/ on the path)
 
 here, repo = li.here, li.repo
 U0_DEFAULT = [0.0034, 0.006, 0.010, 0.015, 0.017]
@@ -177,11 +181,18 @@ def main():
     p.add_argument("--restart-every", type=float, default=0.05, help="restart interval, s (the two latest are kept)")
     p.add_argument("--np", type=int, default=1, help="MPI ranks per run")
     p.add_argument("--jobs", type=int, default=2, help="runs at the same time")
-    p.add_argument("--out", default=os.path.join(here, "output", "heights"))
+    p.add_argument("--out", default=None, help="output directory (default output/heights, published to "
+                   "results/heights-quick, or results/heights-N<nlarge> for another --nlarge)")
+    p.add_argument("--no-publish", action="store_true", help="do not copy the CSVs, plots and run series to results/")
     p.add_argument("--estimate", action="store_true")
     p.add_argument("--analyse", action="store_true")
     p.add_argument("--save-carry", action="store_true", help="copy the runs' state to carry/heights and stop")
     a = p.parse_args()
+    publish_to = None
+    if a.out is None:
+        a.out = os.path.join(here, "output", "heights")
+        if not a.no_publish:
+            publish_to = os.path.join(here, "results", "heights-quick" if a.nlarge == 100 else "heights-N%d" % a.nlarge)
 
     def log(msg):
         print("[heights] " + msg)
@@ -284,7 +295,20 @@ def main():
                         r["law"], 100 * r["U0"], tnow, nsteps * a.dt, D, time.time() - t0))
 
     analyse(a, runs, model)
+    if publish_to:
+        publish(a.out, publish_to, laws)
+        log("published to %s" % os.path.relpath(publish_to, repo))
     return 0
+
+
+def publish(out, dest, laws):
+    """The CSVs and plots, and per run its text output (heights, profile, series, DONE) to dest (committed);
+    restart files and dumps stay in out."""
+    fs.publish(out, dest, "no-run-dirs-at-the-top", [], top_patterns=("*.csv", "*.png"))
+    for law in laws:
+        sub = os.path.basename(os.path.dirname(li.run_dir(out, law, 0.0)))
+        fs.publish(os.path.join(out, sub), os.path.join(dest, sub), "U*cm", ["DONE"], top_patterns=(),
+                   extra_glob="*.*.txt")
 
 
 def analyse(a, runs, model):
