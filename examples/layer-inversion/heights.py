@@ -200,15 +200,9 @@ def main():
 
     laws = [x for x in a.laws.split(",") if x]
     u0s = [float(x) for x in a.u0.split(",")]
-    lmp = os.environ.get("FLUIDBED_LMP", os.path.join(repo, "build", "lmp"))
-    tool = os.environ.get("FLUIDBED_TOOL", os.path.join(repo, "build", "fluidbed-tool"))
-    mpirun = os.environ.get("FLUIDBED_MPIRUN", os.path.join(repo, "tools", "build", "mpirun.sh"))
-    for f in (lmp, tool):
-        if not os.path.exists(f):
-            sys.exit("heights.py: %s not found: run ./fluidbed build first" % f)
+    lmp, tool, mpirun = li.executables("heights.py")
     os.makedirs(a.out, exist_ok=True)
-    nthermo = a.every * max(1, int(round(1e-3 / (a.dt * a.every))))
-    nsteps = nthermo * int(math.ceil(a.tend / (a.dt * nthermo)))
+    nthermo, nsteps = li.output_steps(a.dt, a.every, a.tend)
     nrestart = nthermo * max(1, int(round(a.restart_every / (a.dt * nthermo))))
     ndump = nthermo * max(1, int(round(a.dump_every / (a.dt * nthermo))))
     nL, nS, Vs = li.counts(a.nlarge)
@@ -255,13 +249,7 @@ def main():
                 v = dict(U0=r["U0"], law=li.deck_law(r["law"]), phi0="%.5f" % r["phi0"], nlarge=a.nlarge, dt=a.dt,
                          every=a.every, nsteps=nsteps, nthermo=nthermo, nrestart=nrestart, nprof=nrestart,
                          ndump=ndump, heights=1, outdir=r["dir"], potdir=os.path.join(repo, "potentials"))
-                rs = li.latest_restart(r["dir"])
-                if rs:
-                    v["restart"], v["resume"] = rs, 1
-                cmd = [mpirun, str(a.np), lmp, "-in", os.path.join(here, "in.force-ratio"), "-log",
-                       os.path.join(r["dir"], "log.%d" % int(time.time())), "-screen", "none"]
-                for k, val in v.items():
-                    cmd += ["-var", k, str(val)]
+                cmd, rs = li.deck_command(mpirun, a.np, lmp, r["dir"], v)
                 log("start %s U0 %.2f cm/s%s" % (r["law"], 100 * r["U0"],
                                                  " (resume from %s)" % os.path.basename(rs) if rs else ""))
                 r["proc"] = subprocess.Popen(cmd, stdout=subprocess.DEVNULL,

@@ -157,6 +157,39 @@ def crossing(xs, ys, level):
     return None
 
 
+def executables(script):
+    """(lmp, fluidbed-tool, mpirun wrapper): FLUIDBED_LMP, FLUIDBED_TOOL, FLUIDBED_MPIRUN or the build's;
+    exits with a message naming the missing one."""
+    lmp = os.environ.get("FLUIDBED_LMP", os.path.join(repo, "build", "lmp"))
+    tool = os.environ.get("FLUIDBED_TOOL", os.path.join(repo, "build", "fluidbed-tool"))
+    mpirun = os.environ.get("FLUIDBED_MPIRUN", os.path.join(repo, "tools", "build", "mpirun.sh"))
+    for f in (lmp, tool):
+        if not os.path.exists(f):
+            sys.exit("%s: %s not found: run ./fluidbed build first" % (script, f))
+    return lmp, tool, mpirun
+
+
+def output_steps(dt, every, tend):
+    """(nthermo, nsteps): the ~1 ms output interval (a multiple of every) and the run length in steps (a
+    multiple of nthermo, at least tend)."""
+    nthermo = every * max(1, int(round(1e-3 / (dt * every))))
+    return nthermo, nthermo * int(math.ceil(tend / (dt * nthermo)))
+
+
+def deck_command(mpirun, np_, lmp, d, variables):
+    """(command, restart or None): in.force-ratio on np_ ranks with the -var variables, logging into run
+    directory d; continued from d's latest restart file when there is one."""
+    v = dict(variables)
+    rs = latest_restart(d)
+    if rs:
+        v["restart"], v["resume"] = rs, 1
+    cmd = [mpirun, str(np_), lmp, "-in", os.path.join(here, "in.force-ratio"), "-log",
+           os.path.join(d, "log.%d" % int(time.time())), "-screen", "none"]
+    for k, val in v.items():
+        cmd += ["-var", k, str(val)]
+    return cmd, rs
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--laws", default="rong2014", help="drag laws separated by ',': NAME or NAME:key=value;key=value "
@@ -198,15 +231,9 @@ def main():
         MEASURED = None
     laws = [x for x in a.laws.split(",") if x]
     u0s = [float(x) for x in a.u0.split(",")]
-    lmp = os.environ.get("FLUIDBED_LMP", os.path.join(repo, "build", "lmp"))
-    tool = os.environ.get("FLUIDBED_TOOL", os.path.join(repo, "build", "fluidbed-tool"))
-    mpirun = os.environ.get("FLUIDBED_MPIRUN", os.path.join(repo, "tools", "build", "mpirun.sh"))
-    for f in (lmp, tool):
-        if not os.path.exists(f):
-            sys.exit("study.py: %s not found: run ./fluidbed build first" % f)
+    lmp, tool, mpirun = executables("study.py")
     os.makedirs(a.out, exist_ok=True)
-    nthermo = a.every * max(1, int(round(1e-3 / (a.dt * a.every))))  # ~1 ms output interval
-    nsteps = nthermo * int(math.ceil(a.tend / (a.dt * nthermo)))
+    nthermo, nsteps = output_steps(a.dt, a.every, a.tend)
     nrestart = nthermo * max(1, int(round(0.005 / (a.dt * nthermo))))
     nL, nS, Vs = counts(a.nlarge)
     hrest = Vs / (MIX["W"] * MIX["D"] * 0.63)
@@ -253,13 +280,7 @@ def main():
                          potdir=os.path.join(repo, "potentials"))
                 if not base_mixture:
                     v["dl"], v["rhol"] = "%.6g" % MIX["dL"], "%.6g" % MIX["rhoL"]
-                rs = latest_restart(r["dir"])
-                if rs:
-                    v["restart"], v["resume"] = rs, 1
-                cmd = [mpirun, str(a.np), lmp, "-in", os.path.join(here, "in.force-ratio"), "-log",
-                       os.path.join(r["dir"], "log.%d" % int(time.time())), "-screen", "none"]
-                for k, val in v.items():
-                    cmd += ["-var", k, str(val)]
+                cmd, rs = deck_command(mpirun, a.np, lmp, r["dir"], v)
                 print("[study] start %s U0 %.2f cm/s%s" % (r["law"], 100 * r["U0"],
                                                            " (resume from %s)" % os.path.basename(rs) if rs else ""))
                 r["proc"] = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=open(
