@@ -110,14 +110,20 @@ def prune_restarts(d, keep=2):
         os.remove(p)
 
 
-def carry_dir(law, u):
-    return li.run_dir(os.path.join(here, "carry", "heights"), law, u)
+def size_tag(nlarge):
+    """'' for the quick bed (100 large particles), '-N<nlarge>' for another size: the suffix of the default
+    output, carry and results directories (the run directories themselves do not name the size)."""
+    return "" if nlarge == 100 else "-N%d" % nlarge
 
 
-def save_carry(runs, log):
-    """The latest restart (gzip) and the text output of every run to carry/heights."""
+def carry_dir(carry, law, u):
+    return li.run_dir(carry, law, u)
+
+
+def save_carry(runs, carry, log):
+    """The latest restart (gzip) and the text output of every run to carry (carry/heights<size>)."""
     for r in runs:
-        d, c = r["dir"], carry_dir(r["law"], r["U0"])
+        d, c = r["dir"], carry_dir(carry, r["law"], r["U0"])
         if not os.path.isdir(d):
             continue
         os.makedirs(c, exist_ok=True)
@@ -133,8 +139,8 @@ def save_carry(runs, log):
         log("carried %s" % os.path.relpath(c, repo))
 
 
-def restore_carry(r, log):
-    c = carry_dir(r["law"], r["U0"])
+def restore_carry(r, carry, log):
+    c = carry_dir(carry, r["law"], r["U0"])
     d = r["dir"]
     if not os.path.isdir(c) or glob.glob(os.path.join(d, "heights.*.txt")):
         return
@@ -181,18 +187,23 @@ def main():
     p.add_argument("--restart-every", type=float, default=0.05, help="restart interval, s (the two latest are kept)")
     p.add_argument("--np", type=int, default=1, help="MPI ranks per run")
     p.add_argument("--jobs", type=int, default=2, help="runs at the same time")
-    p.add_argument("--out", default=None, help="output directory (default output/heights, published to "
-                   "results/heights-quick, or results/heights-N<nlarge> for another --nlarge)")
+    p.add_argument("--out", default=None, help="output directory (default output/heights, carried in carry/heights "
+                   "and published to results/heights-quick; output/heights-N<nlarge> etc. for another --nlarge; an "
+                   "explicit --out has no carry and is not published)")
     p.add_argument("--no-publish", action="store_true", help="do not copy the CSVs, plots and run series to results/")
     p.add_argument("--estimate", action="store_true")
     p.add_argument("--analyse", action="store_true")
     p.add_argument("--save-carry", action="store_true", help="copy the runs' state to carry/heights and stop")
     a = p.parse_args()
-    publish_to = None
+    # the default output of this bed size has a carry (a later machine continues its runs) and is published;
+    # an explicit --out (tests, side studies) has neither
+    publish_to, carry = None, None
     if a.out is None:
-        a.out = os.path.join(here, "output", "heights")
+        tag = size_tag(a.nlarge)
+        a.out = os.path.join(here, "output", "heights" + tag)
+        carry = os.path.join(here, "carry", "heights" + tag)
         if not a.no_publish:
-            publish_to = os.path.join(here, "results", "heights-quick" if a.nlarge == 100 else "heights-N%d" % a.nlarge)
+            publish_to = os.path.join(here, "results", "heights-quick" if not tag else "heights" + tag)
 
     def log(msg):
         print("[heights] " + msg)
@@ -216,10 +227,13 @@ def main():
             runs.append(dict(law=law, U0=u, phi0=min(li.PHI_MAX, 1.0 - eps), eps_tool=eps,
                              dir=li.run_dir(a.out, law, u)))
     if a.save_carry:
-        save_carry(runs, log)
+        if not carry:
+            sys.exit("heights.py: --save-carry is for the default output directory (no --out)")
+        save_carry(runs, carry, log)
         return 0
     for r in runs:
-        restore_carry(r, log)
+        if carry:
+            restore_carry(r, carry, log)
 
     def finished(r):
         """DONE with a plateau, or without one at this --tend (a longer --tend continues such a run)."""
@@ -248,7 +262,11 @@ def main():
                     os.remove(os.path.join(r["dir"], "DONE"))
                 v = dict(U0=r["U0"], law=li.deck_law(r["law"]), phi0="%.5f" % r["phi0"], nlarge=a.nlarge, dt=a.dt,
                          every=a.every, nsteps=nsteps, nthermo=nthermo, nrestart=nrestart, nprof=nrestart,
-                         ndump=ndump, heights=1, outdir=r["dir"], potdir=os.path.join(repo, "potentials"))
+                         ndump=ndump, heights=1, outdir=r["dir"], potdir=os.path.join(repo, "potentials"),
+                         # the profile of compute fluidbed/segregation: 1 mm slabs over 3 times the quick bed's
+                         # tallest expansion (H_max 32 mm at 1.7 cm/s for 100 large particles), scaled with the bed
+                         segtop="%.6g" % (0.03 * max(1.0, a.nlarge / 100.0)),
+                         segbins=int(round(30 * max(1.0, a.nlarge / 100.0))))
                 cmd, rs = li.deck_command(mpirun, a.np, lmp, r["dir"], v)
                 log("start %s U0 %.2f cm/s%s" % (r["law"], 100 * r["U0"],
                                                  " (resume from %s)" % os.path.basename(rs) if rs else ""))
