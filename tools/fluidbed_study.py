@@ -362,10 +362,11 @@ def _gz_copy(src, dst):
 
 
 def carry_save(out, carry, run_glob="AR*", run_files=CARRY_RUN_FILES, pour_glob="pour.*.check.*.restart",
-               bed_glob="packed.*.restart"):
+               bed_glob="packed.*.restart", checkpoint=latest_checkpoint):
     """Write out/'s unfinished state to carry/ (replacing what carry/ held): the newest checkpoint and the text
     files of every unfinished run, the newest checkpoint of every pour without its poured bed, and every poured
-    bed (runs not started yet start from them). Returns the list of files written."""
+    bed (runs not started yet start from them). checkpoint(d): the file a run in d continues from (None: none).
+    Returns the list of files written."""
     if os.path.isdir(carry):
         shutil.rmtree(carry)
     written = []
@@ -379,7 +380,7 @@ def carry_save(out, carry, run_glob="AR*", run_files=CARRY_RUN_FILES, pour_glob=
         if not os.path.isdir(d) or os.path.exists(os.path.join(d, "DONE")):
             continue
         sub = os.path.basename(d)
-        ck = latest_checkpoint(d)
+        ck = checkpoint(d)
         if ck:
             carry_gz(ck, sub)
         for f in run_files:  # names, or glob patterns (run.profile.*.txt: one file per chunk)

@@ -208,8 +208,9 @@ def main(spec, defaults):
     fs.write_csv(os.path.join(args.out, "dp", "pressure_drop.csv"), rows)
     umfs = umf_rows(rows)
     fs.write_csv(os.path.join(args.out, "dp", "umf.csv"), umfs)
+    def fmt(v):
+        return "%.3f" % v if math.isfinite(v) else "-"
     for r in umfs:
-        fmt = lambda v: "%.3f" % v if math.isfinite(v) else "-"  # noqa: E731
         log("UMF %-16s eps0 %.3f U_mf %s m/s (plateau of the points), %s m/s (packed branch at dp/W = 1; %d "
             "velocities)" % (r["bed"], r["eps0"], fmt(r["U_mf"]), fmt(r["U_mf_weight"]), r["points"]))
     plot(args, rows, log)

@@ -34,10 +34,8 @@ With the default --out the CSVs, plots and the runs' text output are also copied
 import argparse
 import csv
 import glob
-import gzip
 import math
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -116,43 +114,25 @@ def size_tag(nlarge):
     return "" if nlarge == 100 else "-N%d" % nlarge
 
 
-def carry_dir(carry, law, u):
-    return li.run_dir(carry, law, u)
+def law_dir(law):
+    """The directory of a drag law's runs under an output, carry or results directory."""
+    return os.path.basename(os.path.dirname(li.run_dir("", law, 0.0)))
 
 
-def save_carry(runs, carry, log):
-    """The latest restart (gzip) and the text output of every run to carry (carry/heights<size>)."""
-    for r in runs:
-        d, c = r["dir"], carry_dir(carry, r["law"], r["U0"])
-        if not os.path.isdir(d):
-            continue
-        os.makedirs(c, exist_ok=True)
-        for old in glob.glob(os.path.join(c, "restart.*")):
-            os.remove(old)
-        rs = li.latest_restart(d)
-        if rs and not os.path.exists(os.path.join(d, "DONE")):
-            with open(rs, "rb") as src, gzip.open(os.path.join(c, os.path.basename(rs) + ".gz"), "wb") as dst:
-                shutil.copyfileobj(src, dst)
-        for p in glob.glob(os.path.join(d, "*.txt")) + glob.glob(os.path.join(d, "DONE")):
-            if os.path.basename(p) != "stderr.txt":
-                shutil.copy2(p, c)
-        log("carried %s" % os.path.relpath(c, repo))
+# the text output of a run (fix ave/time files, one per continuation)
+RUN_TEXT = ("heights.*.txt", "profile.*.txt", "series.*.txt")
 
 
-def restore_carry(r, carry, log):
-    c = carry_dir(carry, r["law"], r["U0"])
-    d = r["dir"]
-    if not os.path.isdir(c) or glob.glob(os.path.join(d, "heights.*.txt")):
-        return
-    os.makedirs(d, exist_ok=True)
-    for p in glob.glob(os.path.join(c, "*")):
-        name = os.path.basename(p)
-        if name.endswith(".gz"):
-            with gzip.open(p, "rb") as src, open(os.path.join(d, name[:-3]), "wb") as dst:
-                shutil.copyfileobj(src, dst)
-        else:
-            shutil.copy2(p, d)
-    log("restored %s from %s" % (os.path.relpath(d, repo), os.path.relpath(c, repo)))
+def save_carry(out, carry, laws):
+    """out's runs to carry (tools/fluidbed_study.py's carry): of an unfinished run its latest restart (gzip)
+    and its text output, of a finished one its text output, DONE and last dump. Returns the files written."""
+    files = []
+    for law in laws:
+        o, c = os.path.join(out, law_dir(law)), os.path.join(carry, law_dir(law))
+        files += fs.carry_save(o, c, run_glob="U*cm", run_files=RUN_TEXT, checkpoint=li.latest_restart)
+        files += fs.carry_save_finished(o, c, run_glob="U*cm", files=("DONE",), globs=RUN_TEXT,
+                                        last_dump="dump.force-ratio.*")
+    return files
 
 
 def read_dump(path):
@@ -229,11 +209,10 @@ def main():
     if a.save_carry:
         if not carry:
             sys.exit("heights.py: --save-carry is for the default output directory (no --out)")
-        save_carry(runs, carry, log)
+        log("carried %d files to %s" % (len(save_carry(a.out, carry, laws)), os.path.relpath(carry, repo)))
         return 0
-    for r in runs:
-        if carry:
-            restore_carry(r, carry, log)
+    if carry:
+        fs.carry_restore(carry, a.out, log)
 
     def finished(r):
         """DONE with a plateau, or without one at this --tend (a longer --tend continues such a run)."""
@@ -312,9 +291,8 @@ def publish(out, dest, laws):
     restart files and dumps stay in out."""
     fs.publish(out, dest, "no-run-dirs-at-the-top", [], top_patterns=("*.csv", "*.png"))
     for law in laws:
-        sub = os.path.basename(os.path.dirname(li.run_dir(out, law, 0.0)))
-        fs.publish(os.path.join(out, sub), os.path.join(dest, sub), "U*cm", ["DONE"], top_patterns=(),
-                   extra_glob="*.*.txt")
+        fs.publish(os.path.join(out, law_dir(law)), os.path.join(dest, law_dir(law)), "U*cm", ["DONE"],
+                   top_patterns=(), extra_glob="*.*.txt")
 
 
 def analyse(a, runs, model):

@@ -7,6 +7,7 @@ are; restore into an empty directory gives back the same bytes (restart files tr
 a restore into a directory that has a file or a finished run leaves them alone. The shape-mixing form
 (carry_save with glob run files, carry_save_finished) carries the per-chunk profiles of an unfinished run
 and the text files and last dump of a finished one."""
+import glob
 import os
 import sys
 import tempfile
@@ -116,5 +117,23 @@ with tempfile.TemporaryDirectory() as tmp:
                 "a finished run comes back with its DONE and its last dump, byte for byte")
     checks.true(read(os.path.join(back2, "AR0.5.U2.400.mns.mixed", "run.profile.300.txt")) == prof["run.profile.300.txt"],
                 "the per-chunk profiles of an unfinished run come back")
+
+    # another checkpoint naming (the layer-inversion heights runs: restart.<step>, the highest step newest):
+    # carry_save takes the run's checkpoint from the given function
+    out3, carry3 = os.path.join(tmp, "out3"), os.path.join(tmp, "carry3")
+    ck_new = os.urandom(2000)
+    write(os.path.join(out3, "U01.00cm", "restart.100"), os.urandom(2000), age=1)  # newer by time, older by step
+    write(os.path.join(out3, "U01.00cm", "restart.200"), ck_new, age=60)
+    write(os.path.join(out3, "U01.00cm", "heights.0.txt"), series)
+
+    def by_step(d):
+        rs = [(int(q.rsplit(".", 1)[1]), q) for q in glob.glob(os.path.join(d, "restart.*"))]
+        return max(rs)[1] if rs else None
+    w3 = fs.carry_save(out3, carry3, run_glob="U*cm", run_files=("heights.*.txt",), checkpoint=by_step)
+    names = sorted(os.path.relpath(w, carry3) for w in w3)
+    checks.true(names == ["U01.00cm/heights.0.txt", "U01.00cm/restart.200.gz"],
+                "checkpoint=function: the run's chosen restart and its text (%s)" % names)
+    checks.true(fs.carry_save(out3, os.path.join(tmp, "carry4"), run_glob="U*cm", run_files=()) == [],
+                "the default checkpoint (run.check.*.restart) finds none there")
 
 sys.exit(checks.report())
