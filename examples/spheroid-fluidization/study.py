@@ -330,10 +330,14 @@ def analyse(args):
             continue
         umf = umf_from_curve([(r["U0"], r["dpW"]) for r in rs])
         fl = [r for r in rs if r["dpW"] >= 0.95]
-        utran = max(fl, key=lambda r: r["dpW_sd"])["U0"] if len(fl) >= 3 else None
+        # U_tran: the velocity of the largest pressure-drop fluctuation (thesis Fig. 4-4). A maximum at the
+        # highest velocity run is no maximum: then U_tran is only known to be above it (Utran_above)
+        peak = max(fl, key=lambda r: r["dpW_sd"])["U0"] if len(fl) >= 3 else None
+        utran = peak if peak is not None and peak < rs[-1]["U0"] else None
+        utran_above = peak if peak is not None and utran is None else None
         rz = rz_fit(args, rs)
         summary.append(dict(AR=ar, npart=args.npart, runs=len(rs), Umf=umf, Utran=utran,
-                            Utran_over_Umf=(utran / umf if utran and umf else None),
+                            Utran_over_Umf=(utran / umf if utran and umf else None), Utran_above=utran_above,
                             thesis_Utran_over_Umf=THESIS["Utran_over_Umf"].get(ar),
                             RZ_Ue=rz["Ue"] if rz else None, RZ_n=rz["n"] if rz else None,
                             theta_lowest_U=rs[0]["theta"], sphericity=sphericity(ar)))
@@ -350,7 +354,7 @@ def analyse(args):
         ci_log(args, rows)
     for s in summary:
         log("AR %-5s runs %2d  U_mf %s  U_tran %s  U_tran/U_mf %s (thesis %s)  RZ U_e %s n %s" % (
-            ar_label(s["AR"]), s["runs"], fmtn(s["Umf"]), fmtn(s["Utran"]), fmtn(s["Utran_over_Umf"]),
+            ar_label(s["AR"]), s["runs"], fmtn(s["Umf"]), utran_text(s), utran_ratio_text(s),
             fmtn(s["thesis_Utran_over_Umf"]), fmtn(s["RZ_Ue"]), fmtn(s["RZ_n"])))
     plots(args, rows, summary)
     publish(args)
@@ -377,8 +381,19 @@ def write_markdown(args, rows, summary):
         f.write("\n    AR    sphericity  U_mf m/s  U_tran m/s  U_tran/U_mf (thesis)  RZ U_e m/s  RZ n\n")
         for x in summary:
             f.write("    %-5s %-11.3f %-9s %-11s %-21s %-11s %s\n" % (
-                ar_label(x["AR"]), x["sphericity"], fmtn(x["Umf"]), fmtn(x["Utran"]),
-                "%s (%s)" % (fmtn(x["Utran_over_Umf"]), fmtn(x["thesis_Utran_over_Umf"])), fmtn(x["RZ_Ue"]), fmtn(x["RZ_n"])))
+                ar_label(x["AR"]), x["sphericity"], fmtn(x["Umf"]), utran_text(x),
+                "%s (%s)" % (utran_ratio_text(x), fmtn(x["thesis_Utran_over_Umf"])), fmtn(x["RZ_Ue"]), fmtn(x["RZ_n"])))
+
+
+def utran_text(x):
+    """U_tran, or "> U" when the fluctuation maximum is at the series' highest velocity (a lower bound)"""
+    return "> %s" % fmtn(x["Utran_above"]) if x.get("Utran_above") else fmtn(x["Utran"])
+
+
+def utran_ratio_text(x):
+    if x.get("Utran_above") and x["Umf"]:
+        return "> %s" % fmtn(x["Utran_above"] / x["Umf"])
+    return fmtn(x["Utran_over_Umf"])
 
 
 def ci_log(args, rows):
