@@ -239,14 +239,18 @@ def run_resumable(d, make_cmd, is_steady, tmax, tmin, chunk, log, name, budget=0
     """Advance the run in directory d chunk by chunk until is_steady(Series) or tmax.
     make_cmd(checkpoint or None, tend, logfile) returns the LAMMPS command of one chunk (the deck resumes from
     the checkpoint, or starts from its initial state when None); a chunk ends at t + chunk, or at
-    first_chunk_to if that is later. Returns "done" (finished, now or before) or "budget" (the study's
+    first_chunk_to if that is later. Returns "done" (finished, now or before), "budget" (the study's
     wall-time budget, counted from its start, is used up before the next chunk: run the study again to
-    resume). tcol: the series' time column."""
+    resume) or "inconsistent" (DONE, but the series ends before DONE's time: done_mismatch). tcol: the series' time column."""
     os.makedirs(d, exist_ok=True)
     done = os.path.join(d, "DONE")
-    if os.path.exists(done):
-        return "done"
     series = os.path.join(d, label + ".series.txt")
+    if os.path.exists(done):
+        bad = done_mismatch(d, label, tcol)
+        if bad:
+            log("%s: %s" % (name, bad))
+            return "inconsistent"
+        return "done"
     while True:
         s = Series(series, tcol)
         ok, t = is_steady(s)
@@ -269,6 +273,30 @@ def run_resumable(d, make_cmd, is_steady, tmax, tmin, chunk, log, name, budget=0
             f.write("%.6g %.6g %.3f\n" % (t, t_new, time.time() - t1))
         if t_new <= t + 1e-12:
             raise RuntimeError("%s: the chunk to t = %g made no progress (see %s/screen.txt)" % (name, tend, d))
+
+
+def done_time(d):
+    """The simulated time that run_resumable wrote into d/DONE ("steady <bool> t <time>"), or None."""
+    try:
+        words = open(os.path.join(d, "DONE")).read().split()
+        return float(words[words.index("t") + 1])
+    except (OSError, ValueError, IndexError):
+        return None
+
+
+def done_mismatch(d, label="run", tcol="t", tol=1e-3):
+    """A finished run whose series ends before the time its DONE records (a series replaced by an older
+    copy, a truncated file): the message saying so, else None. Such a run must not be reduced: its last
+    window would be that of another time."""
+    t_done = done_time(d)
+    if t_done is None:
+        return None
+    s = Series(os.path.join(d, label + ".series.txt"), tcol)
+    t_series = s.t_end if s else 0.0
+    if t_series < t_done - tol:
+        return ("DONE records t = %.4f s but %s.series.txt ends at t = %.4f s: the series is incomplete; "
+                "the run is left out (delete %s to run it again)" % (t_done, label, t_series, d))
+    return None
 
 
 def write_csv(path, rows, keys=None):

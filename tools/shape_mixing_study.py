@@ -150,6 +150,10 @@ def reduce_run(args, spec, key):
     s = fs.Series(os.path.join(d, "run.series.txt"))
     if not s:
         return None
+    bad = fs.done_mismatch(d)
+    if bad:
+        print("[%s] %s: %s" % (spec.name, os.path.basename(d), bad), flush=True)
+        return None
     t = s.t_end
     w = s.window(t - args.window, t)
     if len(w) < 3:

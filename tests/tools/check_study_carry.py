@@ -136,4 +136,24 @@ with tempfile.TemporaryDirectory() as tmp:
     checks.true(fs.carry_save(out3, os.path.join(tmp, "carry4"), run_glob="U*cm", run_files=()) == [],
                 "the default checkpoint (run.check.*.restart) finds none there")
 
+    # a finished run whose series ends before the time in its DONE (seen once: a 0.45 s series beside
+    # "steady True t 5.0000"): done_mismatch names it, run_resumable does not call it done, and a run whose
+    # series reaches DONE's time is fine
+    d5 = os.path.join(tmp, "out5", "AR0.25.U1.600")
+    rows = "".join("%d %.6f 1.6 0.1\n" % (i * 1000, i * 0.01) for i in range(46))
+    write(os.path.join(d5, "run.series.txt"), ("# step t U0 M\n" + rows).encode())
+    write(os.path.join(d5, "DONE"), b"steady True t 5.0000\n")
+    checks.true(fs.done_time(d5) == 5.0, "done_time reads DONE's t (%s)" % fs.done_time(d5))
+    msg = fs.done_mismatch(d5)
+    checks.true(msg is not None and "5.0000" in msg and "0.4500" in msg,
+                "done_mismatch: DONE at 5 s, series to 0.45 s (%s)" % msg)
+    said = []
+    state = fs.run_resumable(d5, lambda *a: None, lambda s: (True, s.t_end), 10.0, 1.0, 1.0, said.append, "AR0.25")
+    checks.true(state == "inconsistent" and said and "incomplete" in said[0],
+                "run_resumable: such a run is 'inconsistent', not 'done' (%s, %s)" % (state, said))
+    write(os.path.join(d5, "DONE"), b"steady True t 0.4500\n")
+    checks.true(fs.done_mismatch(d5) is None, "a series that reaches DONE's time is consistent")
+    os.remove(os.path.join(d5, "DONE"))
+    checks.true(fs.done_mismatch(d5) is None and fs.done_time(d5) is None, "no DONE: no mismatch")
+
 sys.exit(checks.report())
