@@ -165,6 +165,7 @@ def reduce_run(args, spec, key):
              M=m("M"), M_sd=fs.sd(s.col("M", w)), M_start=s.col("M")[0], sample=sample_size(args, spec, ar),
              dpW=m("dpavg") / w[-1][s.names.index("Wb")], z1=m("z1"), z2=m("z2"), theta2=m("theta2"),
              eps_bed=m("eps_bed"))
+    r["t_mix"] = mixing_time(s["t"], s["M"], r["M"], args.mix_band, args.mix_average)
     for k in FORCES:
         r[k + "1"], r[k + "2"] = m(k + "1"), m(k + "2")
     r["pf_ratio"] = r["pf2"] / r["pf1"] if r["pf1"] else float("nan")
@@ -179,6 +180,29 @@ def reduce_run(args, spec, key):
     r["particle_steps_per_cpu_s"] = ps / lc if lc > 0 else float("nan")
     r["cpu_per_sim_s"] = lc / simt if simt > 0 else float("nan")
     return r
+
+
+def mixing_time(t, m, m_final, band, average):
+    """Time to reach the steady mixed state (thesis Figs. 5-6b/d/f, whose text does not define it): the
+    first time from which the trailing mean of M over `average` s stays within `band` of m_final (the
+    steady M, the mean of the last window) up to the end of the series. None for an empty series. A bed
+    that never leaves its start (M ~ M_start ~ m_final) gets a time near 0: read it with M."""
+    if not t:
+        return None
+    run = []
+    j, acc = 0, 0.0
+    for i in range(len(t)):  # trailing mean over (t_i - average, t_i]
+        acc += m[i]
+        while t[j] <= t[i] - average:
+            acc -= m[j]
+            j += 1
+        run.append(acc / (i - j + 1))
+    t_mix = t[-1]
+    for i in range(len(t) - 1, -1, -1):
+        if abs(run[i] - m_final) > band:
+            break
+        t_mix = t[i]
+    return t_mix
 
 
 RESULT_FMT = "RESULT AR %g U %g drag %s config %s M %.4f M_start %.4f dpW %.4f z1 %.5f z2 %.5f pf1 %.4f pf2 %.4f ratio %.4f"
@@ -266,12 +290,16 @@ def analyse(args, spec, log):
     fs.write_csv(os.path.join(args.out, "runs.csv"), rows)
     for r in rows:
         log(result_line(r))
+        log("  t_mix %s s (M within %g of %.3f from then on; %s)" % (
+            "-" if r["t_mix"] is None else "%.2f" % r["t_mix"], args.mix_band, r["M"],
+            "steady" if r["steady"] else "not steady by tmax"))
         if r["lid_pinned"]:
             log("WARNING AR %g U %g %s: dp/W %.2f over the last window: the bed is pressed against the lid (a "
                 "plug lifted by the gas), its M is not that of a fluidized bed; try --ramp" % (
                     r["AR"], r["U"], r["drag"], r["dpW"]))
     # M vs U per AR (and drag, config); M and the force ratios vs AR at the largest U
-    vs_u = [dict(AR=r["AR"], U=r["U"], drag=r["drag"], config=r["config"], M=r["M"], M_sd=r["M_sd"]) for r in rows]
+    vs_u = [dict(AR=r["AR"], U=r["U"], drag=r["drag"], config=r["config"], M=r["M"], M_sd=r["M_sd"],
+                 t_mix=r["t_mix"], steady=r["steady"]) for r in rows]
     fs.write_csv(os.path.join(args.out, "mixing_vs_u.csv"), vs_u)
     umax = max(r["U"] for r in rows)
     vs_ar = [dict(AR=r["AR"], U=r["U"], drag=r["drag"], config=r["config"], M=r["M"], pf_ratio=r["pf_ratio"],
@@ -378,6 +406,28 @@ def plots(args, spec, rows, prof, log):
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, "mixing_vs_u_ar.png"), dpi=110)
     plt.close(fig)
+    # Fig. 5-6 / 6-6: steady M and the time to reach it vs U per mixture (open markers: not steady by tmax)
+    fig, ax = plt.subplots(1, 2, figsize=(9.5, 3.8))
+    for g in groups:
+        for ar in ars:
+            rs = sorted([r for r in rows if r["AR"] == ar and (r["drag"], r["config"]) == g and r["t_mix"] is not None],
+                        key=lambda r: r["U"])
+            if len(rs) < 2:
+                continue
+            lab = "AR(1,%s) %s %s" % (fs.fmt_ar(ar), g[0], g[1])
+            for a, key in ((ax[0], "M"), (ax[1], "t_mix")):
+                line, = a.plot([r["U"] for r in rs], [r[key] for r in rs], "-", lw=0.8, label=lab)
+                for r in rs:
+                    a.plot(r["U"], r[key], "o", color=line.get_color(), mfc=line.get_color() if r["steady"] else "none")
+    ax[0].set_ylabel("steady M")
+    ax[1].set_ylabel("t_mix (s): M within %.3g of its steady value" % args.mix_band)
+    for a in ax:
+        a.set_xlabel("%s (m/s)" % spec.u_name)
+        a.grid(alpha=0.3)
+        a.legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "mixing_time_vs_u.png"), dpi=110)
+    plt.close(fig)
     if prof:
         fig, ax = plt.subplots(figsize=(5, 4.5))
         keys = sorted(set((p["AR"], p["U"], p["drag"], p["config"]) for p in prof))
@@ -450,6 +500,9 @@ def main(spec):
     ap.add_argument("--chunk", type=float, default=spec.chunk)
     ap.add_argument("--window", type=float, default=spec.window)
     ap.add_argument("--steady", type=float, default=0.03, help="steady when M of the last two windows differs by less")
+    ap.add_argument("--mix-band", type=float, default=0.05,
+                    help="t_mix (Fig. 5-6b/d/f): M's trailing mean stays within this of the steady M from t_mix on")
+    ap.add_argument("--mix-average", type=float, default=0.5, help="t_mix: the trailing mean's length, s")
     ap.add_argument("--ndump", type=int, default=50000)
     ap.add_argument("--ncheck", type=int, default=20000)
     ap.add_argument("--nprof", type=int, default=30000)
