@@ -24,6 +24,7 @@
 #include "fluidbed_particle_geometry.h"
 
 #include "contact/ellipsoid_contact_batch.h"
+#include "contact/general_pair_avx2.h"
 #include "contact/sphere_pair.h"
 #include "contact/sphere_pair_avx2.h"
 #include "contact/sphere_pair_sse2.h"
@@ -347,6 +348,26 @@ template <bool PROFILE, class Tangential> void PairFluidbedHertzEllipsoid::compu
     }
   };
 
+  // a touching pair: counted, its history zeroed if the contact is new
+  auto begin_contact = [&](int jj, int *touch, double *history, double share) {
+    contacts += share;
+    if (touch[jj] == 0) history[0] = history[1] = history[2] = 0.0;  // a new contact
+    touch[jj] = 1;
+  };
+  auto kinematics = [&](int i, int j) {
+    ct::ContactKinematics kin;
+    for (int k = 0; k < 3; k++) {
+      kin.x_i[k] = x[i][k];
+      kin.x_j[k] = x[j][k];
+      kin.v_i[k] = v[i][k];
+      kin.v_j[k] = v[j][k];
+      kin.omega_i[k] = omega[i][k];
+      kin.omega_j[k] = omega[j][k];
+    }
+    kin.meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+    return kin;
+  };
+
   // after the detection: the history of a pair apart (margin, separating direction), or the
   // force model and the forces of a contact
   auto finish_pair = [&](int i, int j, int jj, int *touch, double *history, double share, double delx,
@@ -364,20 +385,8 @@ template <bool PROFILE, class Tangential> void PairFluidbedHertzEllipsoid::compu
       for (int k = 0; k < 3; k++) history[3 + k] = geo.normal[k];
       return;
     }
-    contacts += share;
-    if (touch[jj] == 0) history[0] = history[1] = history[2] = 0.0;  // a new contact
-    touch[jj] = 1;
-
-    ct::ContactKinematics kin;
-    for (int k = 0; k < 3; k++) {
-      kin.x_i[k] = x[i][k];
-      kin.x_j[k] = x[j][k];
-      kin.v_i[k] = v[i][k];
-      kin.v_j[k] = v[j][k];
-      kin.omega_i[k] = omega[i][k];
-      kin.omega_j[k] = omega[j][k];
-    }
-    kin.meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+    begin_contact(jj, touch, history, share);
+    const ct::ContactKinematics kin = kinematics(i, j);
     Clock::time_point t1;
     if (PROFILE) t1 = Clock::now();
     const ct::ContactForces out = ct::evaluate_contact<Tangential>(geo, kin, constants[type[i] * ntypes1 + type[j]], opts,
@@ -398,9 +407,15 @@ template <bool PROFILE, class Tangential> void PairFluidbedHertzEllipsoid::compu
     double share, delx, dely, delz;
   };
   const bool batched = !PROFILE && simd && ct::warm_batch_supported();
+  // the touching pairs of a batch with the thesis' model (langston, contact-point levers): their
+  // forces four lanes at once (core/contact/general_pair_simd_body.h: the bits of evaluate_contact)
+  const bool general_lanes = batched && std::is_same<Tangential, ct::LangstonTangential>::value &&
+      ct::general_lanes_options(opts, update_history) && ct::general_pairs_avx2_supported();
   Pending pending[4];
   ct::WarmDetectionBatch batch;
   ct::ContactGeometry batch_out[4];
+  ct::GeneralPairBatch4 lanes;
+  ct::GeneralPairForces lane_out[4];
   int npending = 0;
   auto detect_pending = [&]() {
     if (npending == 0) return;
@@ -413,7 +428,44 @@ template <bool PROFILE, class Tangential> void PairFluidbedHertzEllipsoid::compu
         const bool have_warm = w[0] * w[0] + w[1] * w[1] + w[2] * w[2] > 0.25;
         detect_scalar(*batch.a[l], *batch.b[l], have_warm ? &w : nullptr, pd.share, batch_out[l]);
       }
-      finish_pair(pd.i, pd.j, pd.jj, pd.touch, pd.history, pd.share, pd.delx, pd.dely, pd.delz, batch_out[l]);
+    }
+    // the touching lanes with friction, if two or more (one contact costs less in the scalar kernel)
+    int lane_of[4] = {-1, -1, -1, -1}, nlanes = 0;
+    if (general_lanes) {
+      for (int l = 0; l < npending; l++)
+        if (ct::general_lane_usable(batch_out[l], constants[type[pending[l].i] * ntypes1 + type[pending[l].j]]))
+          lane_of[l] = nlanes++;
+      if (nlanes < 2) {
+        lane_of[0] = lane_of[1] = lane_of[2] = lane_of[3] = -1;
+      } else {
+        int first = -1;
+        for (int l = 0; l < npending; l++) {
+          if (lane_of[l] < 0) continue;
+          const Pending &pd = pending[l];
+          begin_contact(pd.jj, pd.touch, pd.history, pd.share);
+          lanes.set(lane_of[l], batch_out[l], kinematics(pd.i, pd.j), pd.history,
+                    &constants[type[pd.i] * ntypes1 + type[pd.j]]);
+          if (first < 0) first = l;
+        }
+        for (int q = nlanes; q < 4; q++)  // unused lanes: a copy of the first contact, results dropped
+          lanes.set(q, batch_out[first], kinematics(pending[first].i, pending[first].j), pending[first].history,
+                    lanes.mc[0]);
+        ct::evaluate_general_pairs_avx2(lanes, opts, dt, lane_out);
+      }
+    }
+    // in loop order: the forces of the lanes, finish_pair for the rest
+    for (int l = 0; l < npending; l++) {
+      const Pending &pd = pending[l];
+      if (lane_of[l] < 0) {
+        finish_pair(pd.i, pd.j, pd.jj, pd.touch, pd.history, pd.share, pd.delx, pd.dely, pd.delz, batch_out[l]);
+        continue;
+      }
+      const ct::GeneralPairForces &r = lane_out[lane_of[l]];
+      for (int k = 0; k < 3; k++) {
+        pd.history[k] = r.history[k];
+        pd.history[3 + k] = batch_out[l].normal[k];
+      }
+      apply_contact(f, torque, pd.i, pd.j, r.force_i, r.torque_i, r.torque_j, pd.delx, pd.dely, pd.delz);
     }
     npending = 0;
   };

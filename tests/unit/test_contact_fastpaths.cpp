@@ -14,6 +14,7 @@
 //    for random spheroid pairs (never a wrong verdict), and the motion bound of the conservative
 //    advancement of pairs apart against the exact overlap after random rigid motions.
 #include "contact/ellipsoid_contact.h"
+#include "contact/general_pair_avx2.h"
 #include "contact/hertz_mindlin.h"
 #include "contact_formula_reference.h"
 #include "contact/sphere_pair.h"
@@ -289,6 +290,105 @@ TEST(ContactFastPaths, SSE2KernelGivesTheBitsOfTheScalarKernel) {
       31337, 4000);
 }
 #endif
+
+// The AVX2 general-contact kernel (general_pair_simd_body.h, the spheroid contacts of the pair style)
+// against evaluate_contact<LangstonTangential> lane by lane: random spheroid pairs (AR 0.25-4) pushed
+// into overlap and detected, random kinematics, histories from sticking to sliding, rolling friction
+// on and off, different type pairs in the lanes; the same bits for forces, torques, F_cn, the sliding
+// flag and the advanced history (== treats +0 and -0 alike). The kernel is only used on lanes that
+// general_lane_usable accepts and with the options general_lanes_options accepts (checked too).
+TEST(ContactFastPaths, AVX2GeneralKernelGivesTheBitsOfTheScalarKernel) {
+  EXPECT_TRUE(ct::general_lanes_options(ct::ModelOptions(), true));
+  EXPECT_FALSE(ct::general_lanes_options(ct::ModelOptions(), false));
+  ct::ModelOptions other;
+  other.tangential = ct::TangentialModel::Mindlin;
+  EXPECT_FALSE(ct::general_lanes_options(other, true));
+  other = ct::ModelOptions();
+  other.lever = ct::LeverConvention::LammpsGranular;
+  EXPECT_FALSE(ct::general_lanes_options(other, true));
+  if (!ct::general_pairs_avx2_supported()) GTEST_SKIP() << "no AVX2 kernel in this build or CPU";
+
+  std::mt19937 rng(9001);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  ct::EllipsoidContactDetector detector;
+  ct::ModelOptions options;
+  int lanes_run = 0, sliding = 0, sticking = 0, rolling = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    options.normal_damping_prefactor = trial % 2 ? 6.0 : 8.0;
+    ct::GeneralPairBatch4 b;
+    ct::ContactGeometry g[4];
+    ct::ContactKinematics k[4];
+    ct::ModelConstants mc[4];
+    double h[4][3];
+    for (int l = 0; l < 4; ++l) {
+      // a touching spheroid pair: B moved towards A along a random direction until the detector finds
+      // an overlap of up to ~5 % of the smaller semi-axis
+      ct::EllipsoidPose a, bb;
+      const double ar_a = 0.25 + 3.75 * uni(rng), ar_b = 0.25 + 3.75 * uni(rng);
+      const double ra = 0.5e-3 + 0.5e-3 * uni(rng), rb = 0.5e-3 + 0.5e-3 * uni(rng);
+      a.semi = {ra, ra, ra * ar_a};
+      bb.semi = {rb, rb, rb * ar_b};
+      a.quat = random_quat(rng);
+      bb.quat = random_quat(rng);
+      a.centre = {1e-2 * uni(rng), 1e-2 * uni(rng), 1e-2 * uni(rng)};
+      const ct::Vec3 u = random_unit(rng);
+      const double reach = std::max({ra, ra * ar_a}) + std::max({rb, rb * ar_b});
+      double dist = reach;
+      ct::ContactGeometry geo;
+      for (int it = 0; it < 400 && !(geo.touching && geo.overlap > 1e-3 * std::min(ra, rb)); ++it) {
+        dist *= 0.995;
+        for (int q = 0; q < 3; ++q) bb.centre[q] = a.centre[q] + dist * u[q];
+        geo = detector.detect(a, bb);
+      }
+      ASSERT_TRUE(geo.touching) << "trial " << trial;
+      g[l] = geo;
+      k[l].x_i = a.centre;
+      k[l].x_j = bb.centre;
+      for (int q = 0; q < 3; ++q) {
+        k[l].v_i[q] = 0.1 * (uni(rng) - 0.5);
+        k[l].v_j[q] = 0.1 * (uni(rng) - 0.5);
+        k[l].omega_i[q] = 200.0 * (uni(rng) - 0.5);
+        k[l].omega_j[q] = 200.0 * (uni(rng) - 0.5);
+      }
+      k[l].meff = 1e-6 * (0.2 + uni(rng));
+      const double mag = geo.overlap * 0.3 * std::pow(10.0, -3.0 + 3.5 * uni(rng));
+      const ct::Vec3 t = random_unit(rng);
+      for (int q = 0; q < 3; ++q) h[l][q] = mag * t[q];
+      ct::InteractionCoefficients c;
+      c.youngs_modulus = 1e6 * (1.0 + 50.0 * uni(rng));
+      c.poisson_ratio = 0.45 * uni(rng);
+      c.friction = 0.05 + 0.55 * uni(rng);
+      c.normal_damping = uni(rng);
+      c.tangential_damping = uni(rng);
+      c.rolling_friction = uni(rng) < 0.3 ? 0.0 : 1e-4 * uni(rng);
+      rolling += c.rolling_friction > 0.0;
+      mc[l] = ct::model_constants(c);
+      ASSERT_TRUE(ct::general_lane_usable(g[l], mc[l]));
+      b.set(l, g[l], k[l], h[l], &mc[l]);
+    }
+    ct::GeneralPairForces vec[4];
+    ct::evaluate_general_pairs_avx2(b, options, 2e-6, vec);
+    for (int l = 0; l < 4; ++l) {
+      double hs[3] = {h[l][0], h[l][1], h[l][2]};
+      const ct::ContactForces sc =
+          ct::evaluate_contact<ct::LangstonTangential>(g[l], k[l], mc[l], options, 2e-6, hs, true);
+      for (int q = 0; q < 3; ++q) {
+        EXPECT_EQ(vec[l].force_i[q], sc.force_i[q]) << "trial " << trial << " lane " << l;
+        EXPECT_EQ(vec[l].torque_i[q], sc.torque_i[q]) << "trial " << trial << " lane " << l;
+        EXPECT_EQ(vec[l].torque_j[q], sc.torque_j[q]) << "trial " << trial << " lane " << l;
+        EXPECT_EQ(vec[l].history[q], hs[q]) << "trial " << trial << " lane " << l;
+      }
+      EXPECT_EQ(vec[l].normal_elastic, sc.normal_elastic);
+      EXPECT_EQ(vec[l].sliding, sc.sliding) << "trial " << trial << " lane " << l;
+      (sc.sliding ? sliding : sticking)++;
+      ++lanes_run;
+    }
+  }
+  EXPECT_EQ(lanes_run, 12000);
+  EXPECT_GT(sliding, 1000);
+  EXPECT_GT(sticking, 1000);
+  EXPECT_GT(rolling, 6000);
+}
 
 TEST(ContactFastPaths, AVX2KernelGivesTheBitsOfTheScalarKernel) {
   if (!ct::sphere_pairs_avx2_supported()) GTEST_SKIP() << "no AVX2 kernel in this build or CPU";

@@ -1,6 +1,8 @@
-// Four sphere contacts at once with AVX2; see sphere_pair_avx2.h. Everything between the target
-// pragmas is compiled for AVX2 (the standard headers are included before, so that none of their
-// inline functions is compiled for AVX2 here).
+// Four contacts at once with AVX2: sphere pairs (sphere_pair_avx2.h) and touching contacts of any
+// geometry (general_pair_avx2.h). Everything between the target pragmas is compiled for AVX2 (the
+// standard headers are included before, so that none of their inline functions is compiled for AVX2
+// here).
+#include "contact/general_pair_avx2.h"
 #include "contact/sphere_pair_avx2.h"
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(FLUIDBED_NO_SIMD)
@@ -37,11 +39,17 @@ struct Policy {
   static V div_or_zero(V mask, V a, V b) { return select(mask, div(a, select(mask, b, set1(1.0))), set1(0.0)); }
 };
 #include "contact/sphere_pair_simd_body.h"
+#include "contact/general_pair_simd_body.h"
 }  // namespace avx2
 
 void evaluate_sphere_pairs_avx2(const SpherePairBatch4 &b, const ModelOptions &options, double dt,
                                 SpherePairForces out[4]) {
   avx2::sphere_pairs_lanes<avx2::Policy>(b, options, dt, out);
+}
+
+void evaluate_general_pairs_avx2(const GeneralPairBatch4 &b, const ModelOptions &options, double dt,
+                                 GeneralPairForces out[4]) {
+  avx2::general_pairs_lanes<avx2::Policy>(b, options, dt, out);
 }
 
 }  // namespace contact
@@ -55,6 +63,7 @@ bool sphere_pairs_avx2_supported() {
   static const bool supported = __builtin_cpu_supports("avx2");
   return supported;
 }
+bool general_pairs_avx2_supported() { return sphere_pairs_avx2_supported(); }
 }  // namespace contact
 }  // namespace fluidbed
 
@@ -64,6 +73,8 @@ namespace fluidbed {
 namespace contact {
 bool sphere_pairs_avx2_supported() { return false; }
 void evaluate_sphere_pairs_avx2(const SpherePairBatch4 &, const ModelOptions &, double, SpherePairForces *) {}
+bool general_pairs_avx2_supported() { return false; }
+void evaluate_general_pairs_avx2(const GeneralPairBatch4 &, const ModelOptions &, double, GeneralPairForces *) {}
 }  // namespace contact
 }  // namespace fluidbed
 

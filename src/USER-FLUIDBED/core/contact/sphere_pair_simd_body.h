@@ -28,16 +28,15 @@ inline typename S::V3 lanes_cross(const typename S::V3 &a, const typename S::V3 
 template <class S> inline typename S::V3 lanes_scale(typename S::V s, const typename S::V3 &a) {
   return {S::mul(s, a.x), S::mul(s, a.y), S::mul(s, a.z)};
 }
-// a per-lane value of the type pairs' constants
-template <class S, int W> inline typename S::V lanes_of(const SpherePairLanes<W> &b, double ModelConstants::*field) {
-  alignas(32) double v[W];
-  for (int l = 0; l < W; ++l) v[l] = b.mc[l]->*field;
+// a per-lane value of the type pairs' constants (B: SpherePairLanes<W> or GeneralPairLanes<W>)
+template <class S, class B> inline typename S::V lanes_of(const B &b, double ModelConstants::*field) {
+  alignas(32) double v[B::width];
+  for (int l = 0; l < B::width; ++l) v[l] = b.mc[l]->*field;
   return S::load(v);
 }
-template <class S, int W>
-inline typename S::V lanes_of(const SpherePairLanes<W> &b, double InteractionCoefficients::*field) {
-  alignas(32) double v[W];
-  for (int l = 0; l < W; ++l) v[l] = b.mc[l]->coeff.*field;
+template <class S, class B> inline typename S::V lanes_of(const B &b, double InteractionCoefficients::*field) {
+  alignas(32) double v[B::width];
+  for (int l = 0; l < B::width; ++l) v[l] = b.mc[l]->coeff.*field;
   return S::load(v);
 }
 
@@ -71,9 +70,9 @@ inline void sphere_pairs_lanes(const SpherePairLanes<S::width> &b, const ModelOp
                S::sub(u.z, S::mul(u_normal, n.z))};
 
   const V meff = S::load(b.meff);
-  const auto nt = formulas::normal_terms<S>(rstar, delta, u_normal, meff, lanes_of<S, W>(b, &ModelConstants::hertz_factor),
-                                            lanes_of<S, W>(b, &ModelConstants::estar),
-                                            lanes_of<S, W>(b, &InteractionCoefficients::normal_damping),
+  const auto nt = formulas::normal_terms<S>(rstar, delta, u_normal, meff, lanes_of<S>(b, &ModelConstants::hertz_factor),
+                                            lanes_of<S>(b, &ModelConstants::estar),
+                                            lanes_of<S>(b, &InteractionCoefficients::normal_damping),
                                             S::set1(options.normal_damping_prefactor));
   const V f_elastic = nt.f_elastic, f_normal = nt.f_normal;
 
@@ -91,13 +90,13 @@ inline void sphere_pairs_lanes(const SpherePairLanes<S::width> &b, const ModelOp
   h = lanes_scale<S>(formulas::length_keeping_factor<S>(before2, after2), h);
   h = V3{S::add(h.x, S::mul(u_t.x, vdt)), S::add(h.y, S::mul(u_t.y, vdt)), S::add(h.z, S::mul(u_t.z, vdt))};
 
-  const V mu = lanes_of<S, W>(b, &InteractionCoefficients::friction);
-  const V dt_max = S::mul(lanes_of<S, W>(b, &ModelConstants::dt_max_factor), delta);
+  const V mu = lanes_of<S>(b, &InteractionCoefficients::friction);
+  const V dt_max = S::mul(lanes_of<S>(b, &ModelConstants::dt_max_factor), delta);
   const V hm = S::sqrt(lanes_dot<S>(h, h));
   const V inv_hm = formulas::inverse_or_zero<S>(hm);
   const auto sliding = S::ge(hm, dt_max);
   // sticking (|h| < dt_max); in sliding lanes these are unused (remaining < 0 gives NaN there)
-  const auto stick = formulas::langston_sticking<S>(mu, lanes_of<S, W>(b, &InteractionCoefficients::tangential_damping),
+  const auto stick = formulas::langston_sticking<S>(mu, lanes_of<S>(b, &InteractionCoefficients::tangential_damping),
                                                     meff, f_elastic, hm, inv_hm, dt_max);
   // sliding: f_t = (-mu F_cn / |h|) h, h held at dt_max
   const V along_h = S::select(sliding, formulas::langston_sliding<S>(mu, f_elastic, inv_hm), stick.along_h);
@@ -113,7 +112,7 @@ inline void sphere_pairs_lanes(const SpherePairLanes<S::width> &b, const ModelOp
   const V3 nxf = lanes_cross<S>(n, f_t);
   // rolling friction M_r = -mu_r F_cn w/|w|, w = w_i - w_j (zero for mu_r = 0 or w = 0)
   const V3 w_rel{S::sub(wi.x, wj.x), S::sub(wi.y, wj.y), S::sub(wi.z, wj.z)};
-  const V mu_r = lanes_of<S, W>(b, &InteractionCoefficients::rolling_friction);
+  const V mu_r = lanes_of<S>(b, &InteractionCoefficients::rolling_friction);
   const V wm = S::sqrt(lanes_dot<S>(w_rel, w_rel));
   const V roll = formulas::rolling_factor<S>(mu_r, f_elastic, wm);
   const V3 m_roll = lanes_scale<S>(roll, w_rel);
