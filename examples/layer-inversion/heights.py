@@ -20,7 +20,8 @@ Resumable: a run writes restart files every ~0.05 s (the two latest are kept); a
 and continues the others from their last restart (a run without a plateau by --tend continues when --tend is
 raised); --save-carry copies what a later machine needs to
 continue (the latest restart, compressed, and the output so far) to carry/heights, and a run whose
-output is missing is restored from there. Writes <out>/heights_summary.csv (one row per law and U0),
+output is missing is restored from there. Writes <out>/heights_summary.csv (one row per law and U0, for every run in
+the output whatever the call's --laws and --u0),
 heights_windows.csv, heights_inversion.csv and the plots heights_vs_time.png (Fig. 3-1 insets),
 heights_vs_u0.png (Fig. 3-2a/b) and snapshots.png (Fig. 3-1, from the last dump of each run).
 
@@ -36,6 +37,8 @@ import csv
 import glob
 import math
 import os
+import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -119,6 +122,22 @@ def law_dir(law):
     return os.path.basename(os.path.dirname(li.run_dir("", law, 0.0)))
 
 
+def runs_on_disk(out):
+    """(law, U0) of every run in out that has output: the analysis and the carry cover all of them, not
+    only the laws and velocities of this call. The law is read from the LAW file of its directory (written
+    when a run starts; a law with options has a directory name it cannot be read back from), else it is
+    the directory's name."""
+    found = []
+    for d in sorted(glob.glob(os.path.join(out, "*", "U*cm"))):
+        m = re.match(r"U(\d+\.\d+)cm$", os.path.basename(d))
+        if not m or not glob.glob(os.path.join(d, "heights.*.txt")):
+            continue
+        lawfile = os.path.join(os.path.dirname(d), "LAW")
+        law = open(lawfile).read().strip() if os.path.exists(lawfile) else os.path.basename(os.path.dirname(d))
+        found.append((law, round(float(m.group(1)) / 100.0, 6)))
+    return found
+
+
 # the text output of a run (fix ave/time files, one per continuation)
 RUN_TEXT = ("heights.*.txt", "profile.*.txt", "series.*.txt")
 
@@ -132,6 +151,9 @@ def save_carry(out, carry, laws):
         files += fs.carry_save(o, c, run_glob="U*cm", run_files=RUN_TEXT, checkpoint=li.latest_restart)
         files += fs.carry_save_finished(o, c, run_glob="U*cm", files=("DONE",), globs=RUN_TEXT,
                                         last_dump="dump.force-ratio.*")
+        if os.path.exists(os.path.join(o, "LAW")) and os.path.isdir(c):  # the law's name (runs_on_disk)
+            shutil.copy2(os.path.join(o, "LAW"), c)
+            files.append(os.path.join(c, "LAW"))
     return files
 
 
@@ -198,21 +220,32 @@ def main():
     ndump = nthermo * max(1, int(round(a.dump_every / (a.dt * nthermo))))
     nL, nS, Vs = li.counts(a.nlarge)
 
-    runs, model = [], {}
-    for law in laws:
-        rows, res = li.tool_forces(tool, law, u0s)
-        model[law] = (rows, res)
-        for u in u0s:
-            eps = float(rows[u]["eps"])
-            runs.append(dict(law=law, U0=u, phi0=min(li.PHI_MAX, 1.0 - eps), eps_tool=eps,
-                             dir=li.run_dir(a.out, law, u)))
+    def make_runs(pairs):
+        """run records of (law, U0) pairs, with the homogeneous bed of the tool per law (model)"""
+        out = []
+        for law in dict.fromkeys(law for law, _ in pairs):
+            us = [u for lw, u in pairs if lw == law]
+            rows, res = li.tool_forces(tool, law, us)
+            model[law] = (rows, res)
+            for u in us:
+                eps = float(rows[u]["eps"])
+                out.append(dict(law=law, U0=u, phi0=min(li.PHI_MAX, 1.0 - eps), eps_tool=eps,
+                                dir=li.run_dir(a.out, law, u)))
+        return out
+
+    model = {}
+    runs = make_runs([(law, u) for law in laws for u in u0s])
+    if carry:
+        fs.carry_restore(carry, a.out, log)
+    # the other runs of this output (other laws or velocities): analysed, published and carried with these
+    mine = set((r["law"], round(r["U0"], 6)) for r in runs)
+    others = make_runs([k for k in runs_on_disk(a.out) if k not in mine])
     if a.save_carry:
         if not carry:
             sys.exit("heights.py: --save-carry is for the default output directory (no --out)")
-        log("carried %d files to %s" % (len(save_carry(a.out, carry, laws)), os.path.relpath(carry, repo)))
+        log("carried %d files to %s" % (len(save_carry(a.out, carry, laws_of(runs + others))),
+                                        os.path.relpath(carry, repo)))
         return 0
-    if carry:
-        fs.carry_restore(carry, a.out, log)
 
     def finished(r):
         """DONE with a plateau, or without one at this --tend (a longer --tend continues such a run)."""
@@ -237,6 +270,8 @@ def main():
             while pending and len(active) < a.jobs:
                 r = pending.pop(0)
                 os.makedirs(r["dir"], exist_ok=True)
+                with open(os.path.join(os.path.dirname(r["dir"]), "LAW"), "w") as f:
+                    f.write(r["law"] + "\n")
                 if os.path.exists(os.path.join(r["dir"], "DONE")):  # no plateau by an earlier --tend: continue
                     os.remove(os.path.join(r["dir"], "DONE"))
                 v = dict(U0=r["U0"], law=li.deck_law(r["law"]), phi0="%.5f" % r["phi0"], nlarge=a.nlarge, dt=a.dt,
@@ -279,9 +314,11 @@ def main():
                     log("  %s U0 %.2f cm/s: t = %.3f / %.2f s, D = %+.4f  (%.0f s elapsed)" % (
                         r["law"], 100 * r["U0"], tnow, nsteps * a.dt, D, time.time() - t0))
 
-    analyse(a, runs, model)
+    # one order whatever the call: rong2014 (the thesis' law) first, then the others by name
+    every = sorted(runs + others, key=lambda r: (r["law"] != "rong2014", r["law"], r["U0"]))
+    analyse(a, every, model)
     if publish_to:
-        publish(a.out, publish_to, laws)
+        publish(a.out, publish_to, laws_of(every))
         log("published to %s" % os.path.relpath(publish_to, repo))
     return 0
 
@@ -292,7 +329,7 @@ def publish(out, dest, laws):
     fs.publish(out, dest, "no-run-dirs-at-the-top", [], top_patterns=("*.csv", "*.png"))
     for law in laws:
         fs.publish(os.path.join(out, law_dir(law)), os.path.join(dest, law_dir(law)), "U*cm", ["DONE"],
-                   top_patterns=(), extra_glob="*.*.txt")
+                   top_patterns=("LAW",), extra_glob="*.*.txt")
 
 
 def analyse(a, runs, model):

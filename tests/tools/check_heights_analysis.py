@@ -86,6 +86,28 @@ with tempfile.TemporaryDirectory() as tmp:
     for f in ("heights_vs_time.png", "heights_vs_u0.png"):
         checks.true(os.path.exists(os.path.join(out, f)), "%s written" % f)
 
+    # a call for one velocity (and the default law) still analyses every run of the output: the other three
+    # velocities, and another law's runs found on disk (its name from the LAW file of its directory)
+    for u, (zs, zl) in {0.008: (4.7, 5.3), 0.012: (5.2, 4.8)}.items():
+        write_run(os.path.join(out, "yin-sundaresan", "U%05.2fcm" % (100 * u)), zs, zl, 1.0, 1, 0.0)
+    open(os.path.join(out, "yin-sundaresan", "LAW"), "w").write("yin-sundaresan\n")
+    cmd1 = cmd[:cmd.index("--u0") + 1] + ["0.006"] + cmd[cmd.index("--u0") + 2:]
+    p1 = subprocess.run(cmd1, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
+                        timeout=300)
+    checks.true(p1.returncode == 0, "heights.py --analyse --u0 0.006 exits 0 (%d)" % p1.returncode)
+    summ1 = list(csv.DictReader(open(os.path.join(out, "heights_summary.csv"))))
+    keys = sorted((r["law"], round(float(r["U0_m_s"]), 4)) for r in summ1)
+    checks.true(keys == sorted([("rong2014", round(u, 4)) for u in RUNS] + [("yin-sundaresan", 0.008),
+                                                                             ("yin-sundaresan", 0.012)]),
+                "a call for one velocity keeps every run of the output in the summary (%s)" % keys)
+    inv1 = {r["law"]: r for r in csv.DictReader(open(os.path.join(out, "heights_inversion.csv")))}
+    checks.true(sorted(inv1) == ["rong2014", "yin-sundaresan"], "an inversion row per law on disk (%s)" % sorted(inv1))
+    if "rong2014" in inv1 and "yin-sundaresan" in inv1:
+        checks.close(float(inv1["rong2014"]["U_inv_heights_m_s"]), 0.010 + 0.002 * 0.02 / 0.03,
+                     "rong2014's U_inv unchanged by the narrower call", rtol=1e-4)
+        checks.close(float(inv1["yin-sundaresan"]["U_inv_heights_m_s"]), 0.008 + 0.004 * 0.06 / 0.10,
+                     "yin-sundaresan: D +0.06 at 0.8, -0.04 at 1.2 cm/s: U_inv 0.8 + 0.4 x 0.6 cm/s", rtol=1e-4)
+
     # a drifting run: 0.8 mm/s on each height after 1 s, i.e. D changes by 0.016 per window > tol
     out2 = os.path.join(tmp, "drift")
     write_run(os.path.join(out2, "rong2014", "U00.60cm"), 4.5, 5.5, 3.0, 1, 0.8)
