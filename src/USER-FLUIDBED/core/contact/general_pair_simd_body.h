@@ -14,7 +14,6 @@ inline void general_pairs_lanes(const GeneralPairLanes<S::width> &b, const Model
   using V = typename S::V;
   using V3 = typename S::V3;
   constexpr int W = S::width;
-  const V zero = S::set1(0.0), one = S::set1(1.0);
   const V vdt = S::set1(dt);
 
   const V3 n{S::load(b.nx), S::load(b.ny), S::load(b.nz)};
@@ -28,41 +27,15 @@ inline void general_pairs_lanes(const GeneralPairLanes<S::width> &b, const Model
   const V3 ui{S::add(S::load(b.vix), wxli.x), S::add(S::load(b.viy), wxli.y), S::add(S::load(b.viz), wxli.z)};
   const V3 uj{S::add(S::load(b.vjx), wxlj.x), S::add(S::load(b.vjy), wxlj.y), S::add(S::load(b.vjz), wxlj.z)};
   const V3 u{S::sub(ui.x, uj.x), S::sub(ui.y, uj.y), S::sub(ui.z, uj.z)};
-  const V u_normal = lanes_dot<S>(u, n);
-  const V3 u_t{S::sub(u.x, S::mul(u_normal, n.x)), S::sub(u.y, S::mul(u_normal, n.y)),
-               S::sub(u.z, S::mul(u_normal, n.z))};
+  const auto nl = normal_lanes<S>(b, u, n, rstar, delta, options);
+  const V3 &u_t = nl.u_t;
+  const V meff = nl.meff, f_elastic = nl.f_elastic, f_normal = nl.f_normal;
 
-  const V meff = S::load(b.meff);
-  const auto nt = formulas::normal_terms<S>(rstar, delta, u_normal, meff, lanes_of<S>(b, &ModelConstants::hertz_factor),
-                                            lanes_of<S>(b, &ModelConstants::estar),
-                                            lanes_of<S>(b, &InteractionCoefficients::normal_damping),
-                                            S::set1(options.normal_damping_prefactor));
-  const V f_elastic = nt.f_elastic, f_normal = nt.f_normal;
-
-  // history: rotated into the tangent plane keeping its length, then advanced by u_t dt
-  V3 h{S::load(b.hx), S::load(b.hy), S::load(b.hz)};
-  const V along = lanes_dot<S>(h, n);
-  const V before2 = lanes_dot<S>(h, h);
-  h = V3{S::sub(h.x, S::mul(along, n.x)), S::sub(h.y, S::mul(along, n.y)), S::sub(h.z, S::mul(along, n.z))};
-  const V after2 = lanes_dot<S>(h, h);
-  h = lanes_scale<S>(formulas::length_keeping_factor<S>(before2, after2), h);
-  h = V3{S::add(h.x, S::mul(u_t.x, vdt)), S::add(h.y, S::mul(u_t.y, vdt)), S::add(h.z, S::mul(u_t.z, vdt))};
-
-  const V mu = lanes_of<S>(b, &InteractionCoefficients::friction);
-  const V dt_max = S::mul(lanes_of<S>(b, &ModelConstants::dt_max_factor), delta);
-  const V hm = S::sqrt(lanes_dot<S>(h, h));
-  const V inv_hm = formulas::inverse_or_zero<S>(hm);
-  const auto sliding = S::ge(hm, dt_max);
-  // sticking (|h| < dt_max); in sliding lanes unused (remaining < 0 gives NaN there)
-  const auto stick = formulas::langston_sticking<S>(mu, lanes_of<S>(b, &InteractionCoefficients::tangential_damping),
-                                                    meff, f_elastic, hm, inv_hm, dt_max);
-  const V along_h = S::select(sliding, formulas::langston_sliding<S>(mu, f_elastic, inv_hm), stick.along_h);
-  const V eta_u = S::select(sliding, zero, stick.eta_t);
-  const V3 f_t{S::sub(S::mul(along_h, h.x), S::mul(eta_u, u_t.x)),
-               S::sub(S::mul(along_h, h.y), S::mul(eta_u, u_t.y)),
-               S::sub(S::mul(along_h, h.z), S::mul(eta_u, u_t.z))};
-  const V hold = S::select(sliding, formulas::langston_hold<S>(dt_max, inv_hm), one);
-  const V3 h_new = lanes_scale<S>(hold, h);
+  // the history and the tangential force (langston_lanes of sphere_pair_simd_body.h)
+  const V3 h{S::load(b.hx), S::load(b.hy), S::load(b.hz)};
+  const auto lt = langston_lanes<S>(b, h, n, u_t, delta, meff, f_elastic, vdt);
+  const V3 &f_t = lt.f_t, &h_new = lt.h_new;
+  const auto &sliding = lt.sliding;
 
   // force on i: -(F_cn + eta_n u_n) n + f_t; torques l_i x f_i + M_r and l_j x (-f_i) - M_r
   const V3 force{S::sub(f_t.x, S::mul(f_normal, n.x)), S::sub(f_t.y, S::mul(f_normal, n.y)),

@@ -40,6 +40,69 @@ template <class S, class B> inline typename S::V lanes_of(const B &b, double Int
   return S::load(v);
 }
 
+// The normal part of a contact on W lanes (evaluate_contact's order): u_n = u.n, u_t = u - u_n n, and
+// the Hertz force with its damping (formulas::normal_terms) from R*, delta and the lanes' m_ij.
+template <class S> struct NormalLanes {
+  typename S::V3 u_t;
+  typename S::V meff, f_elastic, f_normal;
+};
+template <class S, class B>
+inline NormalLanes<S> normal_lanes(const B &b, const typename S::V3 &u, const typename S::V3 &n, typename S::V rstar,
+                                   typename S::V delta, const ModelOptions &options) {
+  using V = typename S::V;
+  const V u_normal = lanes_dot<S>(u, n);
+  NormalLanes<S> r;
+  r.u_t = {S::sub(u.x, S::mul(u_normal, n.x)), S::sub(u.y, S::mul(u_normal, n.y)), S::sub(u.z, S::mul(u_normal, n.z))};
+  r.meff = S::load(b.meff);
+  const auto nt = formulas::normal_terms<S>(rstar, delta, u_normal, r.meff, lanes_of<S>(b, &ModelConstants::hertz_factor),
+                                            lanes_of<S>(b, &ModelConstants::estar),
+                                            lanes_of<S>(b, &InteractionCoefficients::normal_damping),
+                                            S::set1(options.normal_damping_prefactor));
+  r.f_elastic = nt.f_elastic;
+  r.f_normal = nt.f_normal;
+  return r;
+}
+
+// The langston law on W lanes (LangstonTangential::force with the history advanced, friction > 0):
+// the history h rotated into the tangent plane keeping its length (Luding 2008, Eq. 17), advanced by
+// u_t dt, then the sticking or sliding force selected per lane by mask (both computed) and the history
+// held at delta_t,max while sliding. B: the lanes' constants (lanes_of). The one text of both SIMD kernels.
+template <class S> struct LanesTangential {
+  typename S::V3 f_t, h_new;
+  decltype(S::ge(S::set1(0.0), S::set1(0.0))) sliding;
+};
+template <class S, class B>
+inline LanesTangential<S> langston_lanes(const B &b, typename S::V3 h, const typename S::V3 &n,
+                                        const typename S::V3 &u_t, typename S::V delta, typename S::V meff,
+                                        typename S::V f_elastic, typename S::V vdt) {
+  using V = typename S::V;
+  using V3 = typename S::V3;
+  const V zero = S::set1(0.0), one = S::set1(1.0);
+  const V along = lanes_dot<S>(h, n);
+  const V before2 = lanes_dot<S>(h, h);
+  h = V3{S::sub(h.x, S::mul(along, n.x)), S::sub(h.y, S::mul(along, n.y)), S::sub(h.z, S::mul(along, n.z))};
+  const V after2 = lanes_dot<S>(h, h);
+  h = lanes_scale<S>(formulas::length_keeping_factor<S>(before2, after2), h);
+  h = V3{S::add(h.x, S::mul(u_t.x, vdt)), S::add(h.y, S::mul(u_t.y, vdt)), S::add(h.z, S::mul(u_t.z, vdt))};
+
+  const V mu = lanes_of<S>(b, &InteractionCoefficients::friction);
+  const V dt_max = S::mul(lanes_of<S>(b, &ModelConstants::dt_max_factor), delta);
+  const V hm = S::sqrt(lanes_dot<S>(h, h));
+  const V inv_hm = formulas::inverse_or_zero<S>(hm);
+  const auto sliding = S::ge(hm, dt_max);
+  // sticking (|h| < dt_max); in sliding lanes these are unused (remaining < 0 gives NaN there)
+  const auto stick = formulas::langston_sticking<S>(mu, lanes_of<S>(b, &InteractionCoefficients::tangential_damping),
+                                                    meff, f_elastic, hm, inv_hm, dt_max);
+  // sliding: f_t = (-mu F_cn / |h|) h, h held at dt_max
+  const V along_h = S::select(sliding, formulas::langston_sliding<S>(mu, f_elastic, inv_hm), stick.along_h);
+  const V eta_u = S::select(sliding, zero, stick.eta_t);
+  const V3 f_t{S::sub(S::mul(along_h, h.x), S::mul(eta_u, u_t.x)),
+               S::sub(S::mul(along_h, h.y), S::mul(eta_u, u_t.y)),
+               S::sub(S::mul(along_h, h.z), S::mul(eta_u, u_t.z))};
+  const V hold = S::select(sliding, formulas::langston_hold<S>(dt_max, inv_hm), one);
+  return LanesTangential<S>{f_t, lanes_scale<S>(hold, h), sliding};
+}
+
 template <class S>
 inline void sphere_pairs_lanes(const SpherePairLanes<S::width> &b, const ModelOptions &options,
                                double dt, SpherePairForces *out) {
@@ -65,16 +128,9 @@ inline void sphere_pairs_lanes(const SpherePairLanes<S::width> &b, const ModelOp
   const V3 u{S::add(S::sub(S::load(b.vix), S::load(b.vjx)), wxn.x),
              S::add(S::sub(S::load(b.viy), S::load(b.vjy)), wxn.y),
              S::add(S::sub(S::load(b.viz), S::load(b.vjz)), wxn.z)};
-  const V u_normal = lanes_dot<S>(u, n);
-  const V3 u_t{S::sub(u.x, S::mul(u_normal, n.x)), S::sub(u.y, S::mul(u_normal, n.y)),
-               S::sub(u.z, S::mul(u_normal, n.z))};
-
-  const V meff = S::load(b.meff);
-  const auto nt = formulas::normal_terms<S>(rstar, delta, u_normal, meff, lanes_of<S>(b, &ModelConstants::hertz_factor),
-                                            lanes_of<S>(b, &ModelConstants::estar),
-                                            lanes_of<S>(b, &InteractionCoefficients::normal_damping),
-                                            S::set1(options.normal_damping_prefactor));
-  const V f_elastic = nt.f_elastic, f_normal = nt.f_normal;
+  const auto nl = normal_lanes<S>(b, u, n, rstar, delta, options);
+  const V3 &u_t = nl.u_t;
+  const V meff = nl.meff, f_elastic = nl.f_elastic, f_normal = nl.f_normal;
 
   // history: rotate into the tangent plane keeping its length, then advance by u_t dt
   V3 h;
@@ -83,29 +139,9 @@ inline void sphere_pairs_lanes(const SpherePairLanes<S::width> &b, const ModelOp
     for (int l = 0; l < W; ++l) hx[l] = b.h[l][0], hy[l] = b.h[l][1], hz[l] = b.h[l][2];
     h = V3{S::load(hx), S::load(hy), S::load(hz)};
   }
-  const V along = lanes_dot<S>(h, n);
-  const V before2 = lanes_dot<S>(h, h);
-  h = V3{S::sub(h.x, S::mul(along, n.x)), S::sub(h.y, S::mul(along, n.y)), S::sub(h.z, S::mul(along, n.z))};
-  const V after2 = lanes_dot<S>(h, h);
-  h = lanes_scale<S>(formulas::length_keeping_factor<S>(before2, after2), h);
-  h = V3{S::add(h.x, S::mul(u_t.x, vdt)), S::add(h.y, S::mul(u_t.y, vdt)), S::add(h.z, S::mul(u_t.z, vdt))};
-
-  const V mu = lanes_of<S>(b, &InteractionCoefficients::friction);
-  const V dt_max = S::mul(lanes_of<S>(b, &ModelConstants::dt_max_factor), delta);
-  const V hm = S::sqrt(lanes_dot<S>(h, h));
-  const V inv_hm = formulas::inverse_or_zero<S>(hm);
-  const auto sliding = S::ge(hm, dt_max);
-  // sticking (|h| < dt_max); in sliding lanes these are unused (remaining < 0 gives NaN there)
-  const auto stick = formulas::langston_sticking<S>(mu, lanes_of<S>(b, &InteractionCoefficients::tangential_damping),
-                                                    meff, f_elastic, hm, inv_hm, dt_max);
-  // sliding: f_t = (-mu F_cn / |h|) h, h held at dt_max
-  const V along_h = S::select(sliding, formulas::langston_sliding<S>(mu, f_elastic, inv_hm), stick.along_h);
-  const V eta_u = S::select(sliding, zero, stick.eta_t);
-  const V3 f_t{S::sub(S::mul(along_h, h.x), S::mul(eta_u, u_t.x)),
-               S::sub(S::mul(along_h, h.y), S::mul(eta_u, u_t.y)),
-               S::sub(S::mul(along_h, h.z), S::mul(eta_u, u_t.z))};
-  const V hold = S::select(sliding, formulas::langston_hold<S>(dt_max, inv_hm), one);
-  const V3 h_new = lanes_scale<S>(hold, h);
+  const auto lt = langston_lanes<S>(b, h, n, u_t, delta, meff, f_elastic, vdt);
+  const V3 &f_t = lt.f_t, &h_new = lt.h_new;
+  const auto &sliding = lt.sliding;
 
   const V3 force{S::sub(f_t.x, S::mul(f_normal, n.x)), S::sub(f_t.y, S::mul(f_normal, n.y)),
                  S::sub(f_t.z, S::mul(f_normal, n.z))};
