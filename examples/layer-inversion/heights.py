@@ -412,25 +412,28 @@ def plots(a, runs, summary):
     axs[0][0].legend(fontsize=7)
     fp.save(fig, os.path.join(a.out, "heights_vs_time.png"))
     # Fig. 3-2a/b: normalized mean heights and bottom-layer height against U0
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 3.6))
-    for law in laws_of(runs):
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
+    styles = ["-", "--", ":", "-."]  # one line style per law; colour: the species (ax1), the law (ax2)
+    for k, law in enumerate(laws_of(runs)):
         rows = sorted((s for s in summary if s["law"] == law), key=lambda s: s["U0_m_s"])
         u = [100 * s["U0_m_s"] for s in rows]
-        ax1.plot(u, [s["zS_norm"] for s in rows], "-", color="tab:green", label="small, %s" % law)
-        ax1.plot(u, [s["zL_norm"] for s in rows], "-", color="tab:red", label="large, %s" % law)
-        ax2.plot(u, [s["hBN_over_hT"] for s in rows], "-", color="tab:blue", label=law)
+        ls = styles[k % len(styles)]
+        ax1.plot(u, [s["zS_norm"] for s in rows], ls, color="tab:green", label="small, %s" % law)
+        ax1.plot(u, [s["zL_norm"] for s in rows], ls, color="tab:red", label="large, %s" % law)
+        line, = ax2.plot(u, [s["hBN_over_hT"] for s in rows], ls, label=law)
         # filled markers: a plateau; open: the run has not reached one (its last window)
         for s, x in zip(rows, u):
             fill = "full" if s["plateau"] else "none"
             ax1.plot([x], [s["zS_norm"]], "o", color="tab:green", fillstyle=fill)
             ax1.plot([x], [s["zL_norm"]], "s", color="tab:red", fillstyle=fill)
-            ax2.plot([x], [s["hBN_over_hT"]], "o", color="tab:blue", fillstyle=fill)
+            ax2.plot([x], [s["hBN_over_hT"]], "o", color=line.get_color(), fillstyle=fill)
     for ax in (ax1, ax2):
         ax.axvline(100 * li.MEASURED, color="0.5", ls=":", label="Jean & Fan U_inv")
         ax.set_xlabel("U0 (cm/s)")
     ax1.set_ylabel("mean height / H_max (open: no plateau yet)")
     ax2.set_ylabel("h_BN / h_T")
-    ax1.legend(fontsize=7)
+    ax1.legend(fontsize=6)
+    ax2.legend(fontsize=6)
     fp.save(fig, os.path.join(a.out, "heights_vs_u0.png"))
     # Fig. 3-1: snapshots from the last dump of each run
     dumps = []
