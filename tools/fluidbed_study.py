@@ -383,9 +383,12 @@ CARRY_RUN_FILES = ("run.series.txt", "run.orient.txt", "run.profile.txt", "wall.
 
 
 def _gz_copy(src, dst):
+    """src gzip-compressed to dst.gz, the same bytes for the same content (no name or time in the gzip header),
+    so that a carry saved again over unchanged files changes nothing in git"""
     import gzip
     os.makedirs(os.path.dirname(dst), exist_ok=True)
-    with open(src, "rb") as fi, gzip.open(dst + ".gz", "wb", compresslevel=6) as fo:
+    with open(src, "rb") as fi, open(dst + ".gz", "wb") as raw, \
+            gzip.GzipFile(filename="", mode="wb", fileobj=raw, compresslevel=6, mtime=0) as fo:
         shutil.copyfileobj(fi, fo)
 
 

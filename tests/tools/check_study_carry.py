@@ -136,6 +136,20 @@ with tempfile.TemporaryDirectory() as tmp:
     checks.true(fs.carry_save(out3, os.path.join(tmp, "carry4"), run_glob="U*cm", run_files=()) == [],
                 "the default checkpoint (run.check.*.restart) finds none there")
 
+    # saving a carry again over unchanged files writes the same bytes (no name or time in the gzip
+    # header), so that a refreshed carry changes nothing in git
+    out6 = os.path.join(tmp, "out6")
+    write(os.path.join(out6, "AR1.0.U2.400", "run.check.a.restart"), os.urandom(3000))
+    write(os.path.join(out6, "AR1.0.U2.400", "run.series.txt"), series)
+    c6a, c6b = os.path.join(tmp, "carry6a"), os.path.join(tmp, "carry6b")
+    fs.carry_save(out6, c6a)
+    time.sleep(1.1)
+    os.utime(os.path.join(out6, "AR1.0.U2.400", "run.check.a.restart"))
+    fs.carry_save(out6, c6b)
+    ga = read(os.path.join(c6a, "AR1.0.U2.400", "run.check.a.restart.gz"))
+    gb = read(os.path.join(c6b, "AR1.0.U2.400", "run.check.a.restart.gz"))
+    checks.true(ga == gb, "the same checkpoint gives the same .gz bytes a second later (%d, %d bytes)" % (len(ga), len(gb)))
+
     # a finished run whose series ends before the time in its DONE (seen once: a 0.45 s series beside
     # "steady True t 5.0000"): done_mismatch names it, run_resumable does not call it done, and a run whose
     # series reaches DONE's time is fine
