@@ -284,15 +284,17 @@ def done_time(d):
         return None
 
 
-def done_mismatch(d, label="run", tcol="t", tol=1e-3):
+def done_mismatch(d, label="run", tcol="t", tol=1e-3, t_series=None):
     """A finished run whose series ends before the time its DONE records (a series replaced by an older
     copy, a truncated file): the message saying so, else None. Such a run must not be reduced: its last
-    window would be that of another time."""
+    window would be that of another time. t_series: the series' last time if the caller has read it (else
+    the series is read here)."""
     t_done = done_time(d)
     if t_done is None:
         return None
-    s = Series(os.path.join(d, label + ".series.txt"), tcol)
-    t_series = s.t_end if s else 0.0
+    if t_series is None:
+        s = Series(os.path.join(d, label + ".series.txt"), tcol)
+        t_series = s.t_end if s else 0.0
     if t_series < t_done - tol:
         return ("DONE records t = %.4f s but %s.series.txt ends at t = %.4f s: the series is incomplete; "
                 "the run is left out (delete %s to run it again)" % (t_done, label, t_series, d))

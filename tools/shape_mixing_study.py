@@ -150,7 +150,7 @@ def reduce_run(args, spec, key):
     s = fs.Series(os.path.join(d, "run.series.txt"))
     if not s:
         return None
-    bad = fs.done_mismatch(d)
+    bad = fs.done_mismatch(d, t_series=s.t_end)
     if bad:
         print("[%s] %s: %s" % (spec.name, os.path.basename(d), bad), flush=True)
         return None

@@ -168,11 +168,11 @@ def reduce_run(args, ar, u0):
     rows = series_rows(os.path.join(d, "run.series.txt"))
     if not rows:
         return None
-    bad = fs.done_mismatch(d, "run", "time")
+    t = rows[-1][1]
+    bad = fs.done_mismatch(d, t_series=t)
     if bad:
         log("%s: %s" % (run_label(ar, u0), bad))
         return None
-    t = rows[-1][1]
     w = window(rows, t - args.window, t)
     if len(w) < 3:
         return None
